@@ -1,0 +1,16 @@
+#version 430
+// Scene pass: the objects, already in world space (scenes are static and baked on load).
+uniform mat4 view_proj;
+
+layout(location = 0) in vec3 in_position;
+layout(location = 1) in vec3 in_normal;
+layout(location = 2) in vec3 in_color;
+
+out vec3 v_normal;
+out vec3 v_color;
+
+void main() {
+    gl_Position = view_proj * vec4(in_position, 1.0);
+    v_normal = in_normal;
+    v_color = in_color;
+}

@@ -1,0 +1,183 @@
+"""The `sspr` command.
+
+    sspr render [SCENE] --out DIR [--size WxH] [--camera-pos x,y,z] [--camera-target x,y,z]
+                [--camera-up x,y,z] [--fov DEG] [--set name=value]... [--dump]
+
+Bad input of any kind (flags, scene files, parameters, a missing GL driver) ends with one line
+on stderr and exit status 2. Outputs are written only after the whole frame has rendered, each
+file under a temporary name first, so a failed run leaves nothing half-written in DIR.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import os
+import sys
+import tempfile
+from pathlib import Path
+
+import numpy as np
+from PIL import Image
+
+from . import params as params_module
+from .errors import UserError
+from .frame import Frame, Renderer
+from .gl.context import create_headless_context, renderer_info
+from .scene import load_scene
+from .timing import PassTimer
+
+EXIT_BAD_INPUT = 2
+
+
+def _size(text: str) -> tuple[int, int]:
+    try:
+        width, height = (int(part) for part in text.lower().split("x"))
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected WIDTHxHEIGHT, e.g. 1280x720, got {text!r}") from None
+    if not (1 <= width <= 16384 and 1 <= height <= 16384):
+        raise argparse.ArgumentTypeError(f"width and height must be 1 .. 16384, got {text!r}")
+    return width, height
+
+
+def _vec3(text: str) -> tuple[float, float, float]:
+    try:
+        values = tuple(float(part) for part in text.split(","))
+    except ValueError:
+        values = ()
+    if len(values) != 3 or not all(math.isfinite(v) for v in values):
+        raise argparse.ArgumentTypeError(f"expected three finite numbers x,y,z, got {text!r}")
+    return values
+
+
+def _fov(text: str) -> float:
+    try:
+        value = float(text)
+    except ValueError:
+        value = math.nan
+    if not 0.0 < value < 180.0:
+        raise argparse.ArgumentTypeError(f"expected degrees between 0 and 180, got {text!r}")
+    return value
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(prog="sspr", description="Screen Space Planar Reflections (OpenGL 4.3 compute).")
+    commands = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
+
+    render = commands.add_parser("render", help="render a scene headless to PNG + JSON",
+                                 description="Render one frame of a scene headless (EGL).")
+    render.add_argument("scene", nargs="?", metavar="SCENE",
+                        help="a shipped scene's name (default, hall, dense) or a path to a .toml file; "
+                             "default: default")
+    render.add_argument("--out", required=True, type=Path, metavar="DIR", help="output directory")
+    render.add_argument("--size", type=_size, default=(1280, 720), metavar="WxH",
+                        help="image size in pixels (default 1280x720)")
+    render.add_argument("--camera-pos", type=_vec3, metavar="x,y,z", help="override the camera position")
+    render.add_argument("--camera-target", type=_vec3, metavar="x,y,z", help="override the camera target")
+    render.add_argument("--camera-up", type=_vec3, metavar="x,y,z", help="override the camera up vector")
+    render.add_argument("--fov", type=_fov, metavar="DEG", help="override the vertical field of view")
+    render.add_argument("--set", action="append", default=[], metavar="name=value", dest="assignments",
+                        help="set a parameter (repeatable): " + ", ".join(params_module.SPECS))
+    render.add_argument("--dump", action="store_true", help="also write buffers.npz (see README)")
+    render.set_defaults(run=run_render)
+    return parser
+
+
+def run_render(args) -> None:
+    scene = load_scene(args.scene)
+    camera_changes = {key: value for key, value in (
+        ("position", args.camera_pos), ("target", args.camera_target),
+        ("up", args.camera_up), ("fov_y", args.fov)) if value is not None}
+    if camera_changes:
+        scene = scene.with_camera(**camera_changes)
+    params = params_module.parse_assignments(args.assignments, scene.params, Path.cwd())
+    scene.plane_height(params)  # an unknown follow_target fails before any GL work
+
+    ctx = create_headless_context()
+    frame = Renderer(ctx, scene).render(args.size, params, dump=args.dump)
+    if not (np.isfinite(frame.final).all() and np.isfinite(frame.reflection).all()):
+        raise RuntimeError("the frame holds non-finite values")  # a bug, not bad input
+
+    outputs = {
+        "final.png": lambda path: write_png(path, frame.final),
+        "reflection.png": lambda path: write_png(path, unpremultiply(frame.reflection)),
+        "render.json": lambda path: path.write_text(json.dumps(render_record(scene, frame, ctx), indent=2) + "\n"),
+    }
+    if frame.buffers is not None:
+        outputs["buffers.npz"] = lambda path: save_npz(path, frame.buffers)
+    write_outputs(args.out, outputs)
+    print(f"wrote {', '.join(outputs)} to {args.out}")
+
+
+def render_record(scene, frame: Frame, ctx) -> dict:
+    return {
+        "scene": str(scene.path),
+        "size": list(frame.view.size),
+        "rt_size": list(frame.rt_size),
+        "params": frame.params.to_json(),
+        "plane_y": frame.view.plane_y,
+        "camera": {"position": scene.camera.position, "target": scene.camera.target,
+                   "up": scene.camera.up, "fov_y": scene.camera.fov_y,
+                   "near": scene.camera.near, "far": scene.camera.far},
+        "matrices": {"convention": "column vectors: clip = proj @ view @ [x, y, z, 1]",
+                     "view": frame.view.view.tolist(), "proj": frame.view.proj.tolist()},
+        "renderer": renderer_info(ctx),
+        "timing": {"clock": PassTimer.clock, "passes_ms": frame.times_ms},
+        "triangles": scene.triangle_count,
+    }
+
+
+def unpremultiply(rgba: np.ndarray) -> np.ndarray:
+    """Premultiplied RGBA (as every reflection method gives it) -> the straight alpha of PNG."""
+    alpha = rgba[..., 3:]
+    rgb = np.divide(rgba[..., :3], alpha, out=np.zeros_like(rgba[..., :3]), where=alpha > 0)
+    return np.concatenate([rgb, alpha], axis=-1)
+
+
+def write_png(path: Path, rgba: np.ndarray) -> None:
+    """An image in OpenGL texel order (row 0 = bottom) as an 8-bit RGBA PNG, top row first."""
+    pixels = (np.clip(rgba[::-1], 0.0, 1.0) * 255.0 + 0.5).astype(np.uint8)
+    Image.fromarray(pixels, "RGBA").save(path, format="PNG")
+
+
+def save_npz(path: Path, arrays: dict) -> None:
+    with path.open("wb") as file:  # a file object, so numpy does not append ".npz" to the name
+        np.savez_compressed(file, **arrays)
+
+
+def write_outputs(directory: Path, outputs: dict) -> None:
+    """Write every output under a temporary name, then move them all into place."""
+    try:
+        directory.mkdir(parents=True, exist_ok=True)
+    except OSError as error:
+        raise UserError(f"--out {directory}: cannot create the directory: {error}") from None
+    staged = []
+    try:
+        for name, write in outputs.items():
+            handle, temporary = tempfile.mkstemp(prefix=f".{name}.", dir=directory)
+            os.close(handle)
+            staged.append((Path(temporary), directory / name))
+            write(Path(temporary))
+        for temporary, final in staged:
+            os.replace(temporary, final)
+    except OSError as error:
+        raise UserError(f"--out {directory}: cannot write: {error}") from None
+    finally:
+        for temporary, _ in staged:
+            temporary.unlink(missing_ok=True)
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    try:
+        args.run(args)
+    except UserError as error:
+        print(f"sspr: error: {error}", file=sys.stderr)
+        return EXIT_BAD_INPUT
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,216 @@
+"""SSPR parameters: the one typed place for their names, defaults, ranges and meaning.
+
+`Params` holds every SSPRRender and SSPR_Bump setting of the seed. Each field carries a `Spec`
+in its metadata; the CLI's `--set`, the scene files' `[sspr]` and `[floor]` tables, render.json,
+the README's table and the viewer's controls all read `SPECS`, so a default or a range is written
+here and nowhere else.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from . import resources
+from .errors import UserError
+
+# Scene files keep each group where a Unity user would look for it: the SSPRRender script's
+# settings in [sspr], the floor material's (SSPR_Bump) in [floor].
+RENDER = "sspr"
+BUMP = "floor"
+
+RT_SCALES = (1, 2, 4, 8)
+
+
+@dataclass(frozen=True)
+class Spec:
+    name: str
+    group: str
+    kind: str  # "float", "choice", "color", "object" (a scene object's name or none), "texture"
+    default: object
+    doc: str
+    low: float | None = None
+    high: float | None = None
+    choices: tuple[int, ...] = ()
+
+    def range_text(self) -> str:
+        if self.kind == "choice":
+            return " / ".join(str(c) for c in self.choices)
+        if self.kind == "float":
+            return f"{self.low:g} .. {self.high:g}"
+        if self.kind == "color":
+            return f"3 × {self.low:g} .. {self.high:g}"
+        if self.kind == "object":
+            return "an object's name, or none"
+        return "a shipped name or an image path"
+
+
+def _param(group, kind, default, doc, low=None, high=None, choices=()):
+    # The Spec is completed with its name by the loop after the class.
+    return field(default=default, metadata={"spec": (group, kind, default, doc, low, high, choices)})
+
+
+@dataclass(frozen=True)
+class Params:
+    follow_target: str | None = _param(
+        RENDER, "object", None,
+        "Scene object whose lowest point sets the reflection plane (FollowTarget); none = the floor.")
+    follow_offset: float = _param(
+        RENDER, "float", 0.0,
+        "Added to the plane height (FollowOffset). Raise it a little when the plane sits under the "
+        "surface it should reflect in.", -10.0, 10.0)
+    lr_stretch_threshold: float = _param(
+        RENDER, "float", 0.7,
+        "Screen LR Stretch Threshold: distance from the screen centre (0 = centre, 1 = left/right "
+        "edge) beyond which reflections are stretched outwards to fill the side holes.", 0.0, 1.0)
+    lr_stretch_intensity: float = _param(
+        RENDER, "float", 4.0,
+        "Screen LR Stretch Intensity: how strongly they are stretched (0 = off). Scales with the "
+        "source's height above the plane and how far the camera looks down.", 0.0, 8.0)
+    fade_vertical: float = _param(
+        RENDER, "float", 0.25,
+        "FadeOutScreenBorderWidthVertical: fraction of the screen height under the top edge over "
+        "which reflected sources fade out (0 = hard cut).", 0.0, 1.0)
+    fade_horizontal: float = _param(
+        RENDER, "float", 0.35,
+        "FadeOutScreenBorderWidthHorizontal: fraction of the half screen width at each side edge "
+        "over which reflected sources fade out (0 = hard cut).", 0.0, 1.0)
+    final_color: tuple[float, float, float] = _param(
+        RENDER, "color", (1.0, 1.0, 1.0),
+        "FinalColor: RGB tint multiplied into the reflection.", 0.0, 1.0)
+    rt_scale: int = _param(
+        RENDER, "choice", 2,
+        "RTScale: the reflection is computed at ceil(W/scale) x ceil(H/scale). Higher is faster "
+        "and blurrier, and flickers more in motion.", choices=RT_SCALES)
+    noise_texture: str = _param(
+        BUMP, "texture", "ripples",
+        "SSPR_Bump distortion noise: the name of a texture in scenes/textures/ or an image path "
+        "(relative to the scene file, or to the working directory for --set). Its R and G "
+        "channels offset the reflection lookup.")
+    noise_intensity: float = _param(
+        BUMP, "float", 0.006,
+        "SSPR_Bump noise intensity: largest offset of the reflection lookup, in screen UV units.",
+        0.0, 0.1)
+    sspr_intensity: float = _param(
+        BUMP, "float", 0.75,
+        "SSPR_Bump SSPR intensity: how much of the reflection the floor shows where the reflection "
+        "is fully present.", 0.0, 1.0)
+
+    def __post_init__(self):
+        for spec in SPECS.values():
+            object.__setattr__(self, spec.name, coerce(spec, getattr(self, spec.name), spec.name))
+
+    def replace(self, **changes) -> Params:
+        return dataclasses.replace(self, **changes)
+
+    def to_json(self) -> dict:
+        return {name: getattr(self, name) for name in SPECS}
+
+    def noise_texture_path(self) -> Path:
+        """The image file `noise_texture` names."""
+        if _is_shipped_name(self.noise_texture):
+            path = resources.textures_dir() / f"{self.noise_texture}.png"
+            if not path.is_file():
+                shipped = ", ".join(resources.shipped_texture_names())
+                raise UserError(f"noise_texture: no shipped texture named {self.noise_texture!r} "
+                                f"(shipped: {shipped})")
+            return path
+        path = Path(self.noise_texture)
+        if not path.is_file():
+            raise UserError(f"noise_texture: file not found: {path}")
+        return path
+
+
+SPECS: dict[str, Spec] = {}
+for _field in dataclasses.fields(Params):
+    SPECS[_field.name] = Spec(_field.name, *_field.metadata["spec"])
+
+
+def coerce(spec: Spec, value, where: str):
+    """Check `value` (as a TOML or Python value) against `spec`; return it in canonical form."""
+
+    def fail(expected: str):
+        raise UserError(f"{where}: expected {expected}, got {value!r}")
+
+    def number(v):
+        if isinstance(v, bool) or not isinstance(v, (int, float)):
+            fail(f"a number in {spec.range_text()}")
+        if not math.isfinite(v) or not spec.low <= v <= spec.high:
+            fail(f"a number in {spec.range_text()}")
+        return float(v)
+
+    if spec.kind == "float":
+        return number(value)
+    if spec.kind == "color":
+        if not isinstance(value, (list, tuple)) or len(value) != 3:
+            fail(f"a color: three numbers in {spec.low:g} .. {spec.high:g}")
+        return tuple(number(v) for v in value)
+    if spec.kind == "choice":
+        if isinstance(value, bool) or value not in spec.choices or isinstance(value, float) and not value.is_integer():
+            fail(f"one of {spec.range_text()}")
+        return int(value)
+    if spec.kind == "object":
+        if value is None or value in ("", "none"):
+            return None
+        if not isinstance(value, str):
+            fail("an object name or none")
+        return value
+    if not isinstance(value, str) or not value:
+        fail(spec.range_text())
+    return value
+
+
+def parse_text(spec: Spec, text: str, where: str):
+    """Parse a `--set` value, written as on the command line, then check it."""
+    try:
+        if spec.kind == "float":
+            value = float(text)
+        elif spec.kind == "choice":
+            value = int(text)
+        elif spec.kind == "color":
+            value = [float(part) for part in text.split(",")]
+        else:
+            value = text
+    except ValueError:
+        raise UserError(f"{where}: cannot read {text!r} as {spec.range_text()}") from None
+    return coerce(spec, value, where)
+
+
+def parse_assignments(assignments: list[str], base: Params, cwd: Path) -> Params:
+    """Apply `--set name=value` flags on top of `base`. Relative texture paths are anchored at `cwd`."""
+    changes = {}
+    for item in assignments:
+        name, sep, text = item.partition("=")
+        name = name.strip()
+        if not sep:
+            raise UserError(f"--set {item!r}: expected name=value")
+        spec = SPECS.get(name)
+        if spec is None:
+            raise UserError(f"--set {item!r}: unknown parameter {name!r} (known: {', '.join(SPECS)})")
+        value = parse_text(spec, text.strip(), f"--set {name}")
+        if spec.kind == "texture":
+            value = anchor_texture(value, cwd)
+        changes[name] = value
+    return base.replace(**changes)
+
+
+def _is_shipped_name(value: str) -> bool:
+    return "/" not in value and "\\" not in value and not Path(value).suffix
+
+
+def anchor_texture(value: str, base_dir: Path) -> str:
+    """Turn a relative texture path into an absolute one; shipped names stay names."""
+    return value if _is_shipped_name(value) else str((base_dir / value).resolve())
+
+
+def from_tables(tables: dict[str, dict], where: str) -> Params:
+    """Read parameters from a scene file's [sspr] and [floor] tables (their other keys are ignored
+    here; the scene loader owns them)."""
+    values = {}
+    for spec in SPECS.values():
+        table = tables.get(spec.group, {})
+        if spec.name in table:
+            values[spec.name] = coerce(spec, table[spec.name], f"{where}: [{spec.group}] {spec.name}")
+    return Params(**values)

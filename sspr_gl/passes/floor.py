@@ -1,0 +1,69 @@
+"""Floor pass: the reflective floor with the SSPR_Bump material (glsl/floor.vert, floor.frag).
+
+Reads: a reflection texture (premultiplied RGBA in screen space, from any reflection method);
+       the noise texture; the SSPR_Bump parameters and FinalColor.
+Writes: the floor into targets.framebuffer, depth-tested against the scene. After it,
+        targets.color is the final image.
+"""
+
+import moderngl
+import numpy as np
+from PIL import Image, UnidentifiedImageError
+
+from ..errors import UserError
+from ..gl import shaders
+from ..gl.context import upload_matrix
+from ..params import Params
+from ..scene import Scene
+from ..view import FrameView
+from .scene_pass import set_light
+from .targets import FrameTargets
+
+
+def load_noise(ctx: moderngl.Context, path) -> moderngl.Texture:
+    """A tiling RGBA8 texture from an image file; only its R and G channels are used."""
+    try:
+        with Image.open(path) as image:
+            pixels = np.asarray(image.convert("RGBA"))
+    except (OSError, UnidentifiedImageError) as error:
+        raise UserError(f"noise_texture: cannot read {path} as an image: {error}") from None
+    texture = ctx.texture(pixels.shape[1::-1], 4, np.ascontiguousarray(pixels[::-1]).tobytes())
+    texture.build_mipmaps()
+    texture.filter = (moderngl.LINEAR_MIPMAP_LINEAR, moderngl.LINEAR)
+    return texture
+
+
+class FloorPass:
+    def __init__(self, ctx: moderngl.Context, scene: Scene):
+        self.ctx = ctx
+        self.program = shaders.program(ctx, "floor.vert", "floor.frag")
+        set_light(self.program, scene)
+        self.program["floor_height"].value = scene.floor.height
+        self.program["floor_extent"].value = scene.floor.extent
+        self.program["floor_color"].value = scene.floor.color
+        self.program["noise_tile"].value = scene.floor.noise_tile
+        self.vertex_array = ctx.vertex_array(self.program, [])
+        self.noise_path = None
+        self.noise: moderngl.Texture | None = None
+
+    def _use_noise(self, params: Params):
+        path = params.noise_texture_path()
+        if path != self.noise_path:
+            if self.noise is not None:
+                self.noise.release()
+            self.noise = load_noise(self.ctx, path)
+            self.noise_path = path
+
+    def run(self, targets: FrameTargets, view: FrameView, reflection: moderngl.Texture, params: Params):
+        self._use_noise(params)
+        program = self.program
+        program["view_proj"].write(upload_matrix(view.view_proj))
+        program["viewport_size"].value = targets.size
+        program["noise_intensity"].value = params.noise_intensity
+        program["sspr_intensity"].value = params.sspr_intensity
+        program["final_color"].value = params.final_color
+        reflection.use(0)
+        self.noise.use(1)
+        targets.framebuffer.use()
+        self.ctx.enable_only(moderngl.DEPTH_TEST)
+        self.vertex_array.render(moderngl.TRIANGLE_STRIP, vertices=4)

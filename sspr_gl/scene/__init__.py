@@ -1,0 +1,7 @@
+"""The scene on the CPU: what the TOML files describe, loaded and baked into world space."""
+
+from .camera import Camera
+from .loader import load_scene, resolve_scene_path
+from .model import Floor, Light, Scene, SceneObject
+
+__all__ = ["Camera", "Floor", "Light", "Scene", "SceneObject", "load_scene", "resolve_scene_path"]

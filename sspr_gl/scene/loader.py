@@ -1,0 +1,243 @@
+"""TOML scene files -> Scene, with errors that name the file and the key.
+
+A scene file names only what the scene needs:
+
+    background = [r, g, b]                       # optional
+    [camera]  position, target, up, fov_y (degrees), near, far
+    [light]   direction, color, ambient
+    [floor]   height, extent = [x, z], color, noise_tile, and the SSPR_Bump parameters
+    [sspr]    SSPRRender parameter defaults for this scene (see params.py)
+    [[objects]]  name, shape (box, sphere, ...) and its size keys, or mesh = "file.ply";
+                 position, rotation (degrees about x, then y, then z), scale, color
+
+Unknown keys are errors: a typo must not silently fall back to a default.
+"""
+
+from __future__ import annotations
+
+import math
+import tomllib
+from pathlib import Path
+
+import numpy as np
+import trimesh
+
+from .. import params as params_module
+from .. import resources
+from ..errors import UserError
+from . import primitives
+from .camera import Camera
+from .model import Floor, Light, Scene, SceneObject
+
+MISSING = object()
+DEFAULT_SCENE = "default"
+
+
+def resolve_scene_path(name_or_path: str | None) -> Path:
+    """A shipped scene's name ('default', 'hall', ...) or a path to a .toml file."""
+    name_or_path = name_or_path or DEFAULT_SCENE
+    path = Path(name_or_path)
+    if path.suffix == ".toml" or len(path.parts) > 1:
+        if not path.is_file():
+            raise UserError(f"{path}: no such scene file")
+        return path
+    shipped = resources.scenes_dir() / f"{name_or_path}.toml"
+    if not shipped.is_file():
+        raise UserError(f"unknown scene {name_or_path!r}: give a path to a .toml file or one of the "
+                        f"shipped scenes: {', '.join(resources.shipped_scene_names())}")
+    return shipped
+
+
+def load_scene(name_or_path: str | None = None) -> Scene:
+    path = resolve_scene_path(name_or_path)
+    try:
+        data = tomllib.loads(path.read_text(encoding="utf-8"))
+    except tomllib.TOMLDecodeError as error:
+        raise UserError(f"{path}: not valid TOML: {error}") from None
+    except (OSError, UnicodeDecodeError) as error:
+        raise UserError(f"{path}: cannot read: {error}") from None
+
+    root = _Table(data, f"{path}")
+    background = root.vector("background", 3, (0.05, 0.05, 0.07), low=0.0, high=1.0)
+    camera_table = root.table("camera")
+    light_table = root.table("light")
+    floor_table = root.table("floor", {})
+    sspr_table = root.table("sspr", {})
+    object_tables = root.take("objects", [])
+    root.finish()
+
+    scene_params = _read_params(path, sspr_table, floor_table)
+    camera = _read_camera(camera_table)
+    light = Light(
+        direction=_unit(light_table, "direction"),
+        color=light_table.vector("color", 3, (1.0, 1.0, 1.0), low=0.0, high=10.0),
+        ambient=light_table.vector("ambient", 3, (0.2, 0.2, 0.2), low=0.0, high=10.0),
+    )
+    light_table.finish()
+    floor = Floor(
+        height=floor_table.number("height", 0.0),
+        extent=floor_table.vector("extent", 2, (20.0, 20.0), low=0.0, low_open=True),
+        color=floor_table.vector("color", 3, (0.3, 0.3, 0.3), low=0.0, high=1.0),
+        noise_tile=floor_table.number("noise_tile", 4.0, low=0.0, low_open=True),
+    )
+    floor_table.finish()
+
+    if not isinstance(object_tables, list):
+        raise UserError(f"{path}: objects: expected an array of tables ([[objects]])")
+    objects = []
+    for index, table in enumerate(object_tables):
+        obj = _read_object(_Table(table, f"{path}: objects[{index}]"), path.parent)
+        if any(other.name == obj.name for other in objects):
+            raise UserError(f"{path}: objects[{index}] name: {obj.name!r} is used twice")
+        objects.append(obj)
+
+    scene = Scene(path=path, camera=camera, light=light, floor=floor, objects=tuple(objects),
+                  background=background, params=scene_params)
+    scene.plane_height(scene_params)  # a follow_target that names no object fails here, not mid-render
+    return scene
+
+
+def _read_params(path: Path, sspr_table: _Table, floor_table: _Table) -> params_module.Params:
+    tables = {params_module.RENDER: sspr_table, params_module.BUMP: floor_table}
+    values = {}
+    for spec in params_module.SPECS.values():
+        table = tables[spec.group]
+        if spec.name in table.data:
+            value = params_module.coerce(spec, table.take(spec.name), f"{table.where} {spec.name}")
+            if spec.kind == "texture":
+                value = params_module.anchor_texture(value, path.parent)
+            values[spec.name] = value
+    sspr_table.finish()
+    return params_module.Params(**values)
+
+
+def _read_camera(table: _Table) -> Camera:
+    camera = Camera(
+        position=table.vector("position", 3),
+        target=table.vector("target", 3),
+        up=table.vector("up", 3, (0.0, 1.0, 0.0)),
+        fov_y=table.number("fov_y", 50.0, low=0.0, high=180.0, low_open=True, high_open=True),
+        near=table.number("near", 0.1, low=0.0, low_open=True),
+        far=table.number("far", 100.0, low=0.0, low_open=True),
+    )
+    table.finish()
+    return camera
+
+
+def _unit(table: _Table, key: str) -> tuple[float, float, float]:
+    vector = np.array(table.vector(key, 3))
+    length = np.linalg.norm(vector)
+    if length == 0.0:
+        raise UserError(f"{table.where} {key}: must not be the zero vector")
+    return tuple(vector / length)
+
+
+def _read_object(table: _Table, base_dir: Path) -> SceneObject:
+    name = table.string("name")
+    table.where = f"{table.where} ({name!r})"
+    if ("shape" in table.data) == ("mesh" in table.data):
+        raise UserError(f"{table.where}: give exactly one of shape = \"...\" or mesh = \"file\"")
+    if "shape" in table.data:
+        shape = table.string("shape")
+        if shape not in primitives.SHAPES:
+            raise UserError(f"{table.where} shape: unknown shape {shape!r} "
+                            f"(known: {', '.join(primitives.SHAPES)})")
+        args = {}
+        for key, default in primitives.SHAPES[shape][1].items():
+            if isinstance(default, tuple):
+                args[key] = table.vector(key, len(default), default, low=0.0, low_open=True)
+            elif isinstance(default, int):
+                args[key] = table.integer(key, default, low=1)
+            else:
+                args[key] = table.number(key, default, low=0.0, low_open=True)
+        mesh = primitives.build(shape, args)
+    else:
+        mesh = _load_mesh_file(table, base_dir)
+
+    scale = table.vector("scale", 3, 1.0, low=0.0, low_open=True, scalar_allowed=True)
+    rotation = np.radians(table.vector("rotation", 3, (0.0, 0.0, 0.0)))
+    position = table.vector("position", 3, (0.0, 0.0, 0.0))
+    color = table.vector("color", 3, (0.8, 0.8, 0.8), low=0.0, high=1.0)
+    table.finish()
+
+    transform = trimesh.transformations.euler_matrix(*rotation, axes="sxyz")
+    transform[:3, :3] *= np.asarray(scale)  # scale first, then rotate, then move
+    transform[:3, 3] = position
+    return SceneObject(name=name, mesh=mesh.apply_transform(transform), color=color)
+
+
+def _load_mesh_file(table: _Table, base_dir: Path) -> trimesh.Trimesh:
+    path = base_dir / table.string("mesh")
+    if not path.is_file():
+        raise UserError(f"{table.where} mesh: file not found: {path}")
+    try:
+        mesh = trimesh.load(path, force="mesh")
+    except Exception as error:  # trimesh raises many types, one per file format
+        raise UserError(f"{table.where} mesh: cannot load {path}: {error}") from None
+    if not isinstance(mesh, trimesh.Trimesh) or len(mesh.faces) == 0:
+        raise UserError(f"{table.where} mesh: {path} holds no triangles")
+    return mesh
+
+
+class _Table:
+    """One TOML table being read. Each read takes its key out; `finish` rejects any key left over
+    and lists the keys this table knows."""
+
+    def __init__(self, data, where: str):
+        if not isinstance(data, dict):
+            raise UserError(f"{where}: expected a table")
+        self.data = dict(data)
+        self.where = where
+        self.known: list[str] = []
+
+    def take(self, key: str, default=MISSING):
+        self.known.append(key)
+        if key in self.data:
+            return self.data.pop(key)
+        if default is MISSING:
+            raise UserError(f"{self.where}: missing key {key!r}")
+        return default
+
+    def table(self, key: str, default=MISSING) -> _Table:
+        return _Table(self.take(key, default), f"{self.where}: [{key}]")
+
+    def finish(self):
+        if self.data:
+            unknown = ", ".join(repr(key) for key in self.data)
+            raise UserError(f"{self.where}: unknown key {unknown} (known: {', '.join(self.known)})")
+
+    def string(self, key: str, default=MISSING) -> str:
+        value = self.take(key, default)
+        if not isinstance(value, str) or not value:
+            raise UserError(f"{self.where} {key}: expected a non-empty string, got {value!r}")
+        return value
+
+    def number(self, key: str, default=MISSING, *, low=-math.inf, high=math.inf,
+               low_open=False, high_open=False) -> float:
+        return self._check_number(self.take(key, default), key, low, high, low_open, high_open)
+
+    def integer(self, key: str, default=MISSING, *, low: int) -> int:
+        value = self.take(key, default)
+        if isinstance(value, bool) or not isinstance(value, int) or value < low:
+            raise UserError(f"{self.where} {key}: expected an integer >= {low}, got {value!r}")
+        return value
+
+    def vector(self, key: str, size: int, default=MISSING, *, low=-math.inf, high=math.inf,
+               low_open=False, scalar_allowed=False) -> tuple[float, ...]:
+        """`size` numbers; with `scalar_allowed`, one number stands for all of them."""
+        value = self.take(key, default)
+        if scalar_allowed and not isinstance(value, (list, tuple)):
+            value = [value] * size
+        if not isinstance(value, (list, tuple)) or len(value) != size:
+            raise UserError(f"{self.where} {key}: expected {size} numbers, got {value!r}")
+        return tuple(self._check_number(v, key, low, high, low_open, False) for v in value)
+
+    def _check_number(self, value, key, low, high, low_open, high_open) -> float:
+        ok = (not isinstance(value, bool) and isinstance(value, (int, float)) and math.isfinite(value)
+              and (low < value if low_open else low <= value)
+              and (value < high if high_open else value <= high))
+        if not ok:
+            bounds = f"{'(' if low_open else '['}{low:g}, {high:g}{')' if high_open else ']'}"
+            expected = "a finite number" if bounds == "[-inf, inf]" else f"a number in {bounds}"
+            raise UserError(f"{self.where} {key}: expected {expected}, got {value!r}")
+        return float(value)

@@ -1,0 +1,30 @@
+"""What every pass of a frame reads about the view: size, matrices, the reflection plane."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from .scene import Camera
+
+
+@dataclass(frozen=True)
+class FrameView:
+    size: tuple[int, int]  # (width, height) of the full-size targets
+    view: np.ndarray       # float64, column vectors: clip = proj @ view @ p
+    proj: np.ndarray
+    camera: Camera
+    plane_y: float
+
+    @classmethod
+    def of(cls, camera: Camera, size: tuple[int, int], plane_y: float) -> FrameView:
+        return cls(size, camera.view(), camera.projection(size[0] / size[1]), camera, plane_y)
+
+    @property
+    def view_proj(self) -> np.ndarray:
+        return self.proj @ self.view
+
+    @property
+    def inv_view_proj(self) -> np.ndarray:
+        return np.linalg.inv(self.view_proj)
