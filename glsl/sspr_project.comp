@@ -28,13 +28,15 @@ void main() {
     ivec2 source = ivec2(gl_GlobalInvocationID.xy);
     if (any(greaterThanEqual(source, rt_size))) return;
 
-    vec2 full_size = vec2(textureSize(scene_depth, 0));
-    vec2 source_uv = (vec2(source) + 0.5) / vec2(rt_size);
-    ivec2 depth_texel = ivec2(source_uv * full_size);  // the full-size texel under the RT texel's centre
+    ivec2 full_size = textureSize(scene_depth, 0);
+    // The full-size texel under the RT texel's centre, floor((source + 0.5) / rt_size * full_size)
+    // in integers: in floats, rounding picks the neighbour whenever the centre falls on a texel edge.
+    ivec2 depth_texel = ((2 * source + 1) * full_size) / (2 * rt_size);
     float depth = texelFetch(scene_depth, depth_texel, 0).r;
     if (depth >= 1.0) return;  // background: nothing there to reflect
 
-    vec3 position = world_from_depth(inv_view_proj, (vec2(depth_texel) + 0.5) / full_size, depth);
+    vec3 position = world_from_depth(inv_view_proj, (vec2(depth_texel) + 0.5) / vec2(full_size), depth);
+    vec2 source_uv = (vec2(source) + 0.5) / vec2(rt_size);
     float height = position.y - plane_y;
     if (height <= 0.0) return;  // at or under the plane: no mirror ever shows it
 

@@ -50,9 +50,13 @@ class Renderer:
 
     def _targets(self, size: tuple[int, int]) -> FrameTargets:
         if self.targets is None or self.targets.size != size:
+            new = FrameTargets(self.ctx, size)
+            # moderngl re-binds the current framebuffer after making one; the current one must
+            # never be a released one, so bind the new targets before releasing the old.
+            new.framebuffer.use()
             if self.targets is not None:
                 self.targets.release()
-            self.targets = FrameTargets(self.ctx, size)
+            self.targets = new
         return self.targets
 
     def render(self, size: tuple[int, int], params: Params | None = None, camera: Camera | None = None,

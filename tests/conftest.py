@@ -1,0 +1,60 @@
+"""One GL context for the whole session (as moderngl's own tests do), GL errors checked around
+every test that uses it, and numpy set to raise on any floating-point error."""
+
+import textwrap
+
+import numpy as np
+import pytest
+
+from sspr_gl.errors import UserError
+from sspr_gl.frame import Renderer
+from sspr_gl.gl.context import create_headless_context
+from sspr_gl.scene import load_scene
+
+
+@pytest.fixture(scope="session")
+def ctx():
+    try:
+        return create_headless_context()
+    except UserError as error:
+        pytest.fail(f"no OpenGL 4.3 context: {error}")  # fail, never skip: the suite needs GL
+
+
+@pytest.fixture(autouse=True)
+def gl_clean(request):
+    """A test that touches GL must leave no GL error behind, and must not start with one."""
+    if "ctx" not in request.fixturenames:
+        yield
+        return
+    context = request.getfixturevalue("ctx")
+    assert context.error == "GL_NO_ERROR"
+    yield
+    assert context.error == "GL_NO_ERROR"
+
+
+@pytest.fixture(autouse=True)
+def numpy_raises():
+    with np.errstate(all="raise"):
+        yield
+
+
+@pytest.fixture
+def write_scene(tmp_path):
+    """Write a scene file from TOML text and return its path."""
+    def write(text: str, name: str = "scene.toml"):
+        path = tmp_path / name
+        path.write_text(textwrap.dedent(text))
+        return path
+    return write
+
+
+@pytest.fixture(scope="session")
+def renderers(ctx):
+    """Renderers for the shipped scenes, made once per session."""
+    cache = {}
+
+    def get(name: str) -> Renderer:
+        if name not in cache:
+            cache[name] = Renderer(ctx, load_scene(name))
+        return cache[name]
+    return get

@@ -1,0 +1,56 @@
+"""The independent truth the rendering tests measure against: the mirror math in numpy, float64,
+written from the definitions (depth -> world -> mirror -> screen), not from the shaders."""
+
+import numpy as np
+
+
+def world_from_depth(inv_view_proj: np.ndarray, uv: np.ndarray, depth: np.ndarray) -> np.ndarray:
+    """World points (..., 3) from screen uv (..., 2) in [0, 1] and depth-buffer values in [0, 1]."""
+    ndc = np.concatenate([uv * 2.0 - 1.0, depth[..., None] * 2.0 - 1.0, np.ones_like(depth)[..., None]], axis=-1)
+    world = ndc @ inv_view_proj.T
+    return world[..., :3] / world[..., 3:]
+
+
+def project(view_proj: np.ndarray, points: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Screen uv (..., 2) of world points (..., 3), and clip w (> 0 in front of the camera)."""
+    clip = np.concatenate([points, np.ones_like(points[..., :1])], axis=-1) @ view_proj.T
+    return clip[..., :2] / clip[..., 3:] * 0.5 + 0.5, clip[..., 3]
+
+
+def mirror(points: np.ndarray, plane_y: float) -> np.ndarray:
+    mirrored = points.copy()
+    mirrored[..., 1] = 2.0 * plane_y - points[..., 1]
+    return mirrored
+
+
+def rt_sources(buffers: dict) -> dict:
+    """For every RT texel as a source: the full-size depth texel under its centre, and the world
+    point there (NaN where the depth is background)."""
+    width, height = buffers["rt_size"]
+    full_h, full_w = buffers["depth"].shape
+    x, y = np.meshgrid(np.arange(width), np.arange(height))
+    uv = (np.stack([x, y], -1) + 0.5) / [width, height]
+    texel = (2 * np.stack([x, y], -1) + 1) * [full_w, full_h] // (2 * np.array([width, height]))
+    depth = buffers["depth"][texel[..., 1], texel[..., 0]].astype(np.float64)
+    view_proj = buffers["proj"].astype(np.float64) @ buffers["view"].astype(np.float64)
+    exact_uv = (texel + 0.5) / [full_w, full_h]
+    world = world_from_depth(np.linalg.inv(view_proj), exact_uv, depth)
+    world[depth >= 1.0] = np.nan
+    return {"uv": uv, "world": world, "view_proj": view_proj}
+
+
+def smoothstep(edge0, edge1, x):
+    t = np.clip((x - edge0) / (edge1 - edge0), 0.0, 1.0)
+    return t * t * (3.0 - 2.0 * t)
+
+
+def polygon_mask(corners_px: np.ndarray, size: tuple[int, int]) -> np.ndarray:
+    """Texels (h, w) whose centres lie inside the convex polygon with these pixel-space corners."""
+    width, height = size
+    x, y = np.meshgrid(np.arange(width) + 0.5, np.arange(height) + 0.5)
+    following = np.roll(corners_px, -1, axis=0)
+    orientation = np.sign(np.sum(corners_px[:, 0] * following[:, 1] - following[:, 0] * corners_px[:, 1]))
+    inside = np.ones((height, width), bool)
+    for a, b in zip(corners_px, following):
+        inside &= ((b[0] - a[0]) * (y - a[1]) - (b[1] - a[1]) * (x - a[0])) * orientation >= 0
+    return inside

@@ -1,0 +1,182 @@
+"""The SSPR against the mirror math: where reflections land, which source wins, what each hash
+holds. Every expectation is computed in numpy from the dumped depth and matrices (mirror_math.py)
+or from the scene's known geometry, never from another render."""
+
+import numpy as np
+import pytest
+from scipy import ndimage
+
+from mirror_math import mirror, polygon_mask, project, rt_sources, smoothstep
+from sspr_gl.frame import Renderer
+from sspr_gl.passes.sspr import rt_size
+from sspr_gl.passes.sspr.targets import EMPTY_HASH
+from sspr_gl.scene import load_scene
+
+# A unit box on the floor, seen from the front and above; its front face is the plane z = 0.5.
+# Fades and LR stretch are off so that only the mirror geometry decides where texels land.
+BOX_SCENE = """
+    [camera]
+    position = [0.0, 1.6, 4.0]
+    target = [0.0, 0.3, 0.0]
+    fov_y = 50.0
+    [light]
+    direction = [0.0, -1.0, -0.5]
+    [floor]
+    extent = [20.0, 20.0]
+    [sspr]
+    lr_stretch_intensity = 0.0
+    fade_vertical = 0.0
+    fade_horizontal = 0.0
+    [[objects]]
+    name = "box"
+    shape = "box"
+    size = [1.0, 1.0, 1.0]
+    position = [0.0, 0.5, 0.0]
+    color = [0.9, 0.1, 0.1]
+    {extra}
+"""
+FRONT_FACE = np.array([[-0.5, 0.0, 0.5], [0.5, 0.0, 0.5], [0.5, 1.0, 0.5], [-0.5, 1.0, 0.5]])
+
+
+def render(ctx, path, size, **changes):
+    scene = load_scene(path)
+    return Renderer(ctx, scene).render(size, scene.params.replace(**changes), dump=True)
+
+
+def mirrored_face_mask(frame, face=FRONT_FACE) -> np.ndarray:
+    """RT texels inside the screen image of the face's mirror image."""
+    view_proj = frame.view.view_proj
+    uv, w = project(view_proj, mirror(face, frame.view.plane_y))
+    assert (w > 0).all()
+    return polygon_mask(uv * frame.rt_size, frame.rt_size)
+
+
+@pytest.mark.parametrize("size", [(160, 120), (161, 97)])
+@pytest.mark.parametrize("rt_scale", [1, 2, 4, 8])
+def test_box_reflects_to_its_mirror_image_within_one_texel(ctx, write_scene, size, rt_scale):
+    frame = render(ctx, write_scene(BOX_SCENE.format(extra="")), size, rt_scale=rt_scale)
+    assert frame.rt_size == (-(-size[0] // rt_scale), -(-size[1] // rt_scale))
+    covered = frame.buffers["hash"] != EMPTY_HASH
+    expected = mirrored_face_mask(frame)
+    assert expected.sum() >= 2, "the mirror image must cover texels for the test to mean anything"
+
+    one_texel = np.ones((3, 3), bool)
+    stray = covered & ~ndimage.binary_dilation(expected, one_texel)
+    assert not stray.any(), f"{stray.sum()} texels covered more than one texel from the mirror image"
+    missed = ndimage.binary_erosion(expected, one_texel) & ~covered
+    assert not missed.any(), f"{missed.sum()} texels inside the mirror image left empty"
+    # With the fades off, every covered texel is fully present.
+    assert np.all(frame.reflection[covered][:, 3] == 1.0)
+    assert np.all(frame.reflection[~covered] == 0.0)
+
+
+def test_source_nearest_the_plane_wins(ctx, write_scene):
+    """A tall wall behind the box: its sources above the box's silhouette mirror into the box's
+    mirror image too, and the box, nearer the plane, must win there, as in a real mirror."""
+    wall = """
+    [[objects]]
+    name = "wall"
+    shape = "box"
+    size = [4.0, 3.0, 0.2]
+    position = [0.0, 1.5, -1.5]
+    color = [0.1, 0.1, 0.9]
+    """
+    frame = render(ctx, write_scene(BOX_SCENE.format(extra=wall)), (200, 150), rt_scale=1)
+    box_image = ndimage.binary_erosion(mirrored_face_mask(frame), np.ones((3, 3), bool))
+
+    sources = rt_sources(frame.buffers)
+    on_wall = sources["world"][..., 2] < -1.0
+    target_uv, _ = project(sources["view_proj"], mirror(sources["world"][on_wall], frame.view.plane_y))
+    target = np.floor(target_uv * frame.rt_size).astype(int)
+    inside = (target >= 0).all(axis=1) & (target < frame.rt_size).all(axis=1)
+    wall_hits = box_image[target[inside, 1], target[inside, 0]]
+    assert wall_hits.sum() > 20, "the wall's sources must compete for the box's texels"
+
+    color = frame.reflection[box_image]
+    assert np.all(color[:, 0] > 0.5) and np.all(color[:, 2] < 0.3), "the box (red) must win over the wall (blue)"
+
+
+@pytest.mark.parametrize("scene_name", ["default", "hall"])
+@pytest.mark.parametrize("stretch", [False, True])
+def test_every_source_mirrors_back_to_where_it_was_written(ctx, renderers, scene_name, stretch):
+    """Decode each texel's source, redo the mirror projection in float64 from the dumped depth and
+    matrices, and find the texel within one texel of it: the 2x2 footprint's whole reach."""
+    renderer = renderers(scene_name)
+    params = renderer.scene.params.replace(rt_scale=2)
+    if not stretch:
+        params = params.replace(lr_stretch_intensity=0.0)
+    frame = renderer.render((240, 160), params, dump=True)
+    buffers = frame.buffers
+    written = np.argwhere(buffers["hash"] != EMPTY_HASH)  # (row, column)
+    assert len(written) > 100
+
+    sources = rt_sources(buffers)
+    source = buffers["source"][written[:, 0], written[:, 1]]
+    world = sources["world"][source[:, 1], source[:, 0]]
+    assert np.isfinite(world).all(), "every written source must be a real surface point"
+    assert (world[:, 1] > frame.view.plane_y).all(), "sources at or under the plane are never written"
+
+    clip = np.concatenate([mirror(world, frame.view.plane_y), np.ones((len(world), 1))], axis=1) @ sources["view_proj"].T
+    ndc = clip[:, :2] / clip[:, 3:]
+    if stretch:
+        forward_y = -buffers["view"][2, 1]
+        beyond = np.clip(np.abs(ndc[:, 0]) - params.lr_stretch_threshold, 0.0, 1.0)
+        height = world[:, 1] - frame.view.plane_y
+        ndc[:, 0] *= 1.0 + height * max(-forward_y, 0.0) * beyond * params.lr_stretch_intensity
+    target = (ndc * 0.5 + 0.5) * frame.rt_size
+    centre = written[:, ::-1] + 0.5
+    assert np.abs(target - centre).max() <= 1.0 + 1e-3
+
+
+def test_fade_in_the_hash_follows_the_source_position(ctx, renderers):
+    renderer = renderers("default")
+    params = renderer.scene.params.replace(fade_vertical=0.6, fade_horizontal=0.8, rt_scale=2)
+    frame = renderer.render((200, 120), params, dump=True)
+    buffers = frame.buffers
+    written = buffers["hash"] != EMPTY_HASH
+    source = buffers["source"][written]
+    uv = (source + 0.5) / frame.rt_size
+    expected = (smoothstep(0.0, 0.6, 1.0 - uv[:, 1]) * smoothstep(0.0, 0.8, 1.0 - np.abs(uv[:, 0] * 2 - 1)))
+    fade = buffers["hash"][written] & 0xFF
+    assert np.abs(fade.astype(int) - np.round(expected * 255)).max() <= 1
+    assert fade.min() < fade.max(), "the fades must vary over the image for the test to mean anything"
+    alpha = buffers["reflection"][written][:, 3]
+    assert np.allclose(alpha, fade / 255.0, atol=1 / 255 + 1e-6)
+
+
+def test_zero_fade_widths_give_full_alpha(ctx, renderers):
+    renderer = renderers("hall")
+    params = renderer.scene.params.replace(fade_vertical=0.0, fade_horizontal=0.0)
+    frame = renderer.render((150, 101), params, dump=True)
+    written = frame.buffers["hash"] != EMPTY_HASH
+    assert written.sum() > 100
+    assert np.all(frame.buffers["hash"][written] & 0xFF == 255)
+    assert np.all(frame.reflection[written][:, 3] == 1.0)
+
+
+def test_resolve_reads_the_source_colour(ctx, renderers):
+    """The resolved colour is the scene colour at the decoded source, times the fade."""
+    renderer = renderers("default")
+    params = renderer.scene.params.replace(rt_scale=1, fade_vertical=0.3)
+    frame = renderer.render((160, 90), params, dump=True)
+    buffers = frame.buffers
+    written = buffers["hash"] != EMPTY_HASH
+    source = buffers["source"][written]
+    color = buffers["color"][source[:, 1], source[:, 0], :3]
+    fade = (buffers["hash"][written] & 0xFF) / 255.0
+    assert np.abs(buffers["reflection"][written][:, :3] - color * fade[:, None]).max() <= 1.5 / 255
+
+
+def test_camera_under_the_plane_sees_no_reflection(ctx, renderers):
+    renderer = renderers("default")
+    camera = renderer.scene.camera
+    under = type(camera)(position=(0.0, -1.0, 6.0), target=(0.0, 0.5, 0.0), fov_y=camera.fov_y)
+    frame = renderer.render((120, 80), camera=under, dump=True)
+    assert np.all(frame.buffers["hash"] == EMPTY_HASH)
+    assert np.all(frame.reflection == 0.0)
+
+
+def test_rt_size_is_the_ceiling_of_size_over_scale():
+    assert rt_size((1280, 720), 2) == (640, 360)
+    assert rt_size((161, 97), 4) == (41, 25)
+    assert rt_size((1, 1), 8) == (1, 1)
