@@ -2,6 +2,7 @@
 
     sspr render [SCENE] --out DIR [--size WxH] [--camera-pos x,y,z] [--camera-target x,y,z]
                 [--camera-up x,y,z] [--fov DEG] [--set name=value]... [--dump]
+    sspr params
 
 Bad input of any kind (flags, scene files, parameters, a missing GL driver) ends with one line
 on stderr and exit status 2. Outputs are written only after the whole frame has rendered, each
@@ -15,7 +16,6 @@ import json
 import math
 import os
 import sys
-import tempfile
 from pathlib import Path
 
 import numpy as np
@@ -81,6 +81,10 @@ def build_parser() -> argparse.ArgumentParser:
                         help="set a parameter (repeatable): " + ", ".join(params_module.SPECS))
     render.add_argument("--dump", action="store_true", help="also write buffers.npz (see README)")
     render.set_defaults(run=run_render)
+
+    listing = commands.add_parser("params", help="list the parameters, their defaults and ranges",
+                                  description="Print the parameter table (Markdown).")
+    listing.set_defaults(run=lambda args: print(params_module.markdown_table()))
     return parser
 
 
@@ -92,17 +96,22 @@ def run_render(args) -> None:
     if camera_changes:
         scene = scene.with_camera(**camera_changes)
     params = params_module.parse_assignments(args.assignments, scene.params, Path.cwd())
-    scene.plane_height(params)  # an unknown follow_target fails before any GL work
+    scene.plane_height(params)  # bad input fails here, before any GL work
+    params.noise_texture_path()
 
     ctx = create_headless_context()
-    frame = Renderer(ctx, scene).render(args.size, params, dump=args.dump)
-    if not (np.isfinite(frame.final).all() and np.isfinite(frame.reflection).all()):
-        raise RuntimeError("the frame holds non-finite values")  # a bug, not bad input
+    try:
+        renderer = Renderer(ctx, scene)
+        renderer.render(args.size, params, timed=False)  # warm-up: shader compiles and first uploads
+        frame = renderer.render(args.size, params, dump=args.dump)
+        record = render_record(scene, frame, ctx)
+    finally:
+        ctx.release()
 
     outputs = {
         "final.png": lambda path: write_png(path, frame.final),
         "reflection.png": lambda path: write_png(path, unpremultiply(frame.reflection)),
-        "render.json": lambda path: path.write_text(json.dumps(render_record(scene, frame, ctx), indent=2) + "\n"),
+        "render.json": lambda path: path.write_text(json.dumps(record, indent=2) + "\n"),
     }
     if frame.buffers is not None:
         outputs["buffers.npz"] = lambda path: save_npz(path, frame.buffers)
@@ -123,7 +132,7 @@ def render_record(scene, frame: Frame, ctx) -> dict:
         "matrices": {"convention": "column vectors: clip = proj @ view @ [x, y, z, 1]",
                      "view": frame.view.view.tolist(), "proj": frame.view.proj.tolist()},
         "renderer": renderer_info(ctx),
-        "timing": {"clock": PassTimer.clock, "passes_ms": frame.times_ms},
+        "timing": {"clock": PassTimer.clock, "after": "one warm-up frame", "passes_ms": frame.times_ms},
         "triangles": scene.triangle_count,
     }
 
@@ -155,10 +164,9 @@ def write_outputs(directory: Path, outputs: dict) -> None:
     staged = []
     try:
         for name, write in outputs.items():
-            handle, temporary = tempfile.mkstemp(prefix=f".{name}.", dir=directory)
-            os.close(handle)
-            staged.append((Path(temporary), directory / name))
-            write(Path(temporary))
+            temporary = directory / f".{name}.{os.getpid()}.partial"
+            staged.append((temporary, directory / name))
+            write(temporary)
         for temporary, final in staged:
             os.replace(temporary, final)
     except OSError as error:

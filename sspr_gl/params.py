@@ -214,3 +214,14 @@ def from_tables(tables: dict[str, dict], where: str) -> Params:
         if spec.name in table:
             values[spec.name] = coerce(spec, table[spec.name], f"{where}: [{spec.group}] {spec.name}")
     return Params(**values)
+
+
+def markdown_table() -> str:
+    """The parameter table of the README (and of `sspr params`)."""
+    rows = ["| name | scene table | default | range | meaning |", "|---|---|---|---|---|"]
+    for spec in SPECS.values():
+        default = "none" if spec.default is None else (
+            ",".join(f"{v:g}" for v in spec.default) if spec.kind == "color" else f"{spec.default}")
+        rows.append(f"| `{spec.name}` | `[{spec.group}]` | `{default}` | {spec.range_text()} | {spec.doc} |")
+    return "\n".join(rows)
+
