@@ -1,0 +1,35 @@
+"""A frame creates no GPU object: only a change of size or RT size re-makes targets."""
+
+import pytest
+
+
+@pytest.fixture
+def creations(ctx, monkeypatch):
+    """Counts every GPU object made through the context."""
+    made = []
+    context_type = type(ctx)
+    for name in ("buffer", "texture", "depth_texture", "framebuffer", "renderbuffer", "program",
+                 "compute_shader", "vertex_array", "query", "sampler"):
+        original = getattr(context_type, name)
+
+        def counting(self, *args, _original=original, _name=name, **kwargs):
+            made.append(_name)
+            return _original(self, *args, **kwargs)
+        monkeypatch.setattr(context_type, name, counting)
+    return made
+
+
+def test_frames_make_no_gpu_objects(renderers, creations):
+    renderer = renderers("default")
+    params = renderer.scene.params
+    renderer.render((64, 48), params)
+    creations.clear()
+    renderer.render((64, 48), params)
+    renderer.render((64, 48), params.replace(fade_vertical=0.5, lr_stretch_intensity=1.0))
+    assert creations == []
+
+    renderer.render((64, 48), params.replace(rt_scale=4))
+    assert sorted(creations) == ["texture", "texture"]  # the SSPR's projection and reflection
+    creations.clear()
+    renderer.render((80, 48), params.replace(rt_scale=4))
+    assert sorted(creations) == ["depth_texture", "framebuffer", "texture", "texture", "texture"]
