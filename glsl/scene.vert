@@ -1,6 +1,9 @@
 #version 430
-// Scene pass: the objects, already in world space (scenes are static and baked on load).
+// Scene pass and planar reference: the objects, already in world space (scenes are static and
+// baked on load). The planar reference draws them mirrored (view_proj includes the mirror) and
+// clipped to the half space dot(clip_plane, p) >= 0; the scene pass leaves clipping off.
 uniform mat4 view_proj;
+uniform vec4 clip_plane;
 
 layout(location = 0) in vec3 in_position;
 layout(location = 1) in vec3 in_normal;
@@ -11,6 +14,7 @@ out vec3 v_color;
 
 void main() {
     gl_Position = view_proj * vec4(in_position, 1.0);
+    gl_ClipDistance[0] = dot(clip_plane, vec4(in_position, 1.0));
     v_normal = in_normal;
     v_color = in_color;
 }

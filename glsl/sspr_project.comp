@@ -29,9 +29,7 @@ void main() {
     if (any(greaterThanEqual(source, rt_size))) return;
 
     ivec2 full_size = textureSize(scene_depth, 0);
-    // The full-size texel under the RT texel's centre, floor((source + 0.5) / rt_size * full_size)
-    // in integers: in floats, rounding picks the neighbour whenever the centre falls on a texel edge.
-    ivec2 depth_texel = ((2 * source + 1) * full_size) / (2 * rt_size);
+    ivec2 depth_texel = full_texel_under(source, rt_size, full_size);
     float depth = texelFetch(scene_depth, depth_texel, 0).r;
     if (depth >= 1.0) return;  // background: nothing there to reflect
 

@@ -1,7 +1,7 @@
 """The `sspr` command.
 
     sspr render [SCENE] --out DIR [--size WxH] [--camera-pos x,y,z] [--camera-target x,y,z]
-                [--camera-up x,y,z] [--fov DEG] [--set name=value]... [--dump]
+                [--camera-up x,y,z] [--fov DEG] [--set name=value]... [--dump] [--reference]
     sspr params
 
 Bad input of any kind (flags, scene files, parameters, a missing GL driver) ends with one line
@@ -14,19 +14,17 @@ from __future__ import annotations
 import argparse
 import json
 import math
-import os
 import sys
 from pathlib import Path
 
-import numpy as np
-from PIL import Image
-
+from . import metrics
 from . import params as params_module
 from .errors import UserError
 from .frame import Frame, Renderer
 from .gl.context import create_headless_context, renderer_info
+from .output import save_npz, unpremultiply, write_outputs, write_png
 from .scene import load_scene
-from .timing import PassTimer
+from .timing import timer_for
 
 EXIT_BAD_INPUT = 2
 
@@ -80,6 +78,9 @@ def build_parser() -> argparse.ArgumentParser:
     render.add_argument("--set", action="append", default=[], metavar="name=value", dest="assignments",
                         help="set a parameter (repeatable): " + ", ".join(params_module.SPECS))
     render.add_argument("--dump", action="store_true", help="also write buffers.npz (see README)")
+    render.add_argument("--reference", action="store_true",
+                        help="also render the planar reference: writes reference.png, error.png (FLIP "
+                             "heat map) and the error metrics in render.json")
     render.set_defaults(run=run_render)
 
     listing = commands.add_parser("params", help="list the parameters, their defaults and ranges",
@@ -102,28 +103,34 @@ def run_render(args) -> None:
     ctx = create_headless_context()
     try:
         renderer = Renderer(ctx, scene)
-        renderer.render(args.size, params, timed=False)  # warm-up: shader compiles and first uploads
-        frame = renderer.render(args.size, params, dump=args.dump)
-        record = render_record(scene, frame, ctx)
+        renderer.render(args.size, params)  # warm-up: shader compiles and first uploads
+        timer = timer_for(ctx)
+        frame = renderer.render(args.size, params, timer=timer, dump=args.dump or args.reference)
+        record = render_record(scene, frame, ctx, timer)
+        outputs = {
+            "final.png": lambda path: write_png(path, frame.final),
+            "reflection.png": lambda path: write_png(path, unpremultiply(frame.reflection)),
+        }
+        if args.reference:
+            record["metrics"], heat_map, reference = metrics.against_reference(renderer, frame)
+            record["metrics"]["reference"] = "planar reflection at full size"
+            outputs["reference.png"] = lambda path: write_png(path, reference.final)
+            outputs["error.png"] = lambda path: write_png(path, heat_map)
     finally:
         ctx.release()
 
-    outputs = {
-        "final.png": lambda path: write_png(path, frame.final),
-        "reflection.png": lambda path: write_png(path, unpremultiply(frame.reflection)),
-        "render.json": lambda path: path.write_text(json.dumps(record, indent=2) + "\n"),
-    }
-    if frame.buffers is not None:
+    outputs["render.json"] = lambda path: path.write_text(json.dumps(record, indent=2) + "\n")
+    if args.dump:
         outputs["buffers.npz"] = lambda path: save_npz(path, frame.buffers)
     write_outputs(args.out, outputs)
     print(f"wrote {', '.join(outputs)} to {args.out}")
 
 
-def render_record(scene, frame: Frame, ctx) -> dict:
+def render_record(scene, frame: Frame, ctx, timer) -> dict:
     return {
         "scene": str(scene.path),
         "size": list(frame.view.size),
-        "rt_size": list(frame.rt_size),
+        "rt_size": list(frame.reflection_size),
         "params": frame.params.to_json(),
         "plane_y": frame.view.plane_y,
         "camera": {"position": scene.camera.position, "target": scene.camera.target,
@@ -132,48 +139,9 @@ def render_record(scene, frame: Frame, ctx) -> dict:
         "matrices": {"convention": "column vectors: clip = proj @ view @ [x, y, z, 1]",
                      "view": frame.view.view.tolist(), "proj": frame.view.proj.tolist()},
         "renderer": renderer_info(ctx),
-        "timing": {"clock": PassTimer.clock, "after": "one warm-up frame", "passes_ms": frame.times_ms},
+        "timing": {"clock": timer.clock, "after": "one warm-up frame", "passes_ms": timer.medians()},
         "triangles": scene.triangle_count,
     }
-
-
-def unpremultiply(rgba: np.ndarray) -> np.ndarray:
-    """Premultiplied RGBA (as every reflection method gives it) -> the straight alpha of PNG."""
-    alpha = rgba[..., 3:]
-    rgb = np.divide(rgba[..., :3], alpha, out=np.zeros_like(rgba[..., :3]), where=alpha > 0)
-    return np.concatenate([rgb, alpha], axis=-1)
-
-
-def write_png(path: Path, rgba: np.ndarray) -> None:
-    """An image in OpenGL texel order (row 0 = bottom) as an 8-bit RGBA PNG, top row first."""
-    pixels = (np.clip(rgba[::-1], 0.0, 1.0) * 255.0 + 0.5).astype(np.uint8)
-    Image.fromarray(pixels, "RGBA").save(path, format="PNG")
-
-
-def save_npz(path: Path, arrays: dict) -> None:
-    with path.open("wb") as file:  # a file object, so numpy does not append ".npz" to the name
-        np.savez_compressed(file, **arrays)
-
-
-def write_outputs(directory: Path, outputs: dict) -> None:
-    """Write every output under a temporary name, then move them all into place."""
-    try:
-        directory.mkdir(parents=True, exist_ok=True)
-    except OSError as error:
-        raise UserError(f"--out {directory}: cannot create the directory: {error}") from None
-    staged = []
-    try:
-        for name, write in outputs.items():
-            temporary = directory / f".{name}.{os.getpid()}.partial"
-            staged.append((temporary, directory / name))
-            write(temporary)
-        for temporary, final in staged:
-            os.replace(temporary, final)
-    except OSError as error:
-        raise UserError(f"--out {directory}: cannot write: {error}") from None
-    finally:
-        for temporary, _ in staged:
-            temporary.unlink(missing_ok=True)
 
 
 def main(argv: list[str] | None = None) -> int:

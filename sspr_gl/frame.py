@@ -1,7 +1,8 @@
 """One frame, wired: scene pass -> reflection method -> floor pass.
 
 The Renderer owns the GPU side of one scene. It uploads the scene once and keeps its targets,
-re-making them only when the size changes (the SSPR re-makes its own when the RT size does); a
+re-making them only when the size changes; each reflection method is made on its first use and
+re-makes its own targets only when its size does, so only the methods in use hold memory. A
 frame itself sets uniforms and dispatches, and creates no GPU object.
 """
 
@@ -12,13 +13,14 @@ from dataclasses import dataclass
 import moderngl
 import numpy as np
 
+from .gl.readback import read_depth, read_rgba
 from .params import Params
+from .passes import REFLECTION_METHODS
 from .passes.floor import FloorPass
 from .passes.scene_pass import ScenePass
-from .passes.sspr import SSPR, decode_sources
 from .passes.targets import FrameTargets
 from .scene import Camera, Scene
-from .timing import NoTimer, PassTimer
+from .timing import NoTimer
 from .view import FrameView
 
 
@@ -27,16 +29,13 @@ class Frame:
     """What a frame leaves to read back. Arrays are in OpenGL texel order (row 0 = bottom)."""
     view: FrameView
     params: Params
-    rt_size: tuple[int, int]
     final: np.ndarray             # float32 (H, W, 4), the composited image
-    reflection: np.ndarray        # float32 (h, w, 4), premultiplied
-    times_ms: dict[str, float]
+    reflection: np.ndarray        # float32 (h, w, 4), premultiplied, at the method's size
     buffers: dict[str, np.ndarray] | None = None  # the --dump arrays, when asked for
 
-
-def read_rgba(texture: moderngl.Texture) -> np.ndarray:
-    width, height = texture.size
-    return np.frombuffer(texture.read(), np.uint8).reshape(height, width, 4).astype(np.float32) / 255.0
+    @property
+    def reflection_size(self) -> tuple[int, int]:
+        return self.reflection.shape[1], self.reflection.shape[0]
 
 
 class Renderer:
@@ -44,9 +43,14 @@ class Renderer:
         self.ctx = ctx
         self.scene = scene
         self.scene_pass = ScenePass(ctx, scene)
-        self.sspr = SSPR(ctx)
         self.floor_pass = FloorPass(ctx, scene)
+        self.methods = {}
         self.targets: FrameTargets | None = None
+
+    def method(self, name: str):
+        if name not in self.methods:
+            self.methods[name] = REFLECTION_METHODS[name](self.ctx, self.scene_pass)
+        return self.methods[name]
 
     def _targets(self, size: tuple[int, int]) -> FrameTargets:
         if self.targets is None or self.targets.size != size:
@@ -60,37 +64,34 @@ class Renderer:
         return self.targets
 
     def render(self, size: tuple[int, int], params: Params | None = None, camera: Camera | None = None,
-               *, timed: bool = True, dump: bool = False) -> Frame:
-        """Render one frame at `size` (width, height); the scene's own params and camera unless given."""
+               *, timer=None, dump: bool = False) -> Frame:
+        """Render one frame at `size` (width, height); the scene's own params and camera unless
+        given. A `timer` (see timing.py) times each pass; without one nothing waits on the GPU."""
         params = params or self.scene.params
+        timer = timer or NoTimer()
         view = FrameView.of(camera or self.scene.camera, size, self.scene.plane_height(params))
         targets = self._targets(size)
-        timer = PassTimer(self.ctx) if timed else NoTimer()
+        method = self.method(params.method)
 
         with timer.measure("scene"):
             self.scene_pass.run(targets, view)
-        reflection = self.sspr.run(targets, view, params, timer)
-        buffers = self._dump_buffers(targets, view) if dump else None
+        reflection = method.run(targets, view, params, timer)
+        buffers = self._dump_buffers(targets, view, method, reflection) if dump else None
         with timer.measure("floor"):
             self.floor_pass.run(targets, view, reflection, params)
+        timer.end_frame()
+        return Frame(view=view, params=params, final=read_rgba(targets.color),
+                     reflection=read_rgba(reflection), buffers=buffers)
 
-        return Frame(view=view, params=params, rt_size=self.sspr.targets.size,
-                     final=read_rgba(targets.color), reflection=read_rgba(reflection),
-                     times_ms=timer.times_ms, buffers=buffers)
-
-    def _dump_buffers(self, targets: FrameTargets, view: FrameView) -> dict[str, np.ndarray]:
+    def _dump_buffers(self, targets: FrameTargets, view: FrameView, method, reflection) -> dict[str, np.ndarray]:
         """Everything the passes read and wrote, read back before the floor is drawn over the colour."""
-        width, height = targets.size
-        rt = self.sspr.targets
-        hashes = np.frombuffer(rt.projection.read(), np.uint32).reshape(rt.size[1], rt.size[0])
         return {
             "color": read_rgba(targets.color),
-            "depth": np.frombuffer(targets.depth.read(), np.float32).reshape(height, width).copy(),
-            "hash": hashes.copy(),
-            "source": decode_sources(hashes),
-            "reflection": read_rgba(rt.reflection),
+            "depth": read_depth(targets.depth),
+            "reflection": read_rgba(reflection),
             "view": view.view.astype(np.float32),
             "proj": view.proj.astype(np.float32),
             "plane_y": np.float32(view.plane_y),
-            "rt_size": np.array(rt.size, np.int32),
+            "rt_size": np.array(reflection.size, np.int32),
+            **method.dump(),
         }

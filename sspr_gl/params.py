@@ -17,28 +17,32 @@ from . import resources
 from .errors import UserError
 
 # Scene files keep each group where a Unity user would look for it: the SSPRRender script's
-# settings in [sspr], the floor material's (SSPR_Bump) in [floor].
+# settings in [sspr], the floor material's (SSPR_Bump) in [floor]; which method makes the
+# reflection, and the settings of the peers SSPR is measured against, in [reflection].
 RENDER = "sspr"
 BUMP = "floor"
+REFLECTION = "reflection"
+GROUPS = (REFLECTION, RENDER, BUMP)
 
 RT_SCALES = (1, 2, 4, 8)
+METHODS = ("sspr", "planar", "ssr")
 
 
 @dataclass(frozen=True)
 class Spec:
     name: str
     group: str
-    kind: str  # "float", "choice", "color", "object" (a scene object's name or none), "texture"
+    kind: str  # "float", "int", "choice", "color", "object" (a scene object's name or none), "texture"
     default: object
     doc: str
     low: float | None = None
     high: float | None = None
-    choices: tuple[int, ...] = ()
+    choices: tuple = ()
 
     def range_text(self) -> str:
         if self.kind == "choice":
             return " / ".join(str(c) for c in self.choices)
-        if self.kind == "float":
+        if self.kind in ("float", "int"):
             return f"{self.low:g} .. {self.high:g}"
         if self.kind == "color":
             return f"3 × {self.low:g} .. {self.high:g}"
@@ -54,6 +58,23 @@ def _param(group, kind, default, doc, low=None, high=None, choices=()):
 
 @dataclass(frozen=True)
 class Params:
+    method: str = _param(
+        REFLECTION, "choice", "sspr",
+        "What makes the reflection: sspr (this project), planar (the scene re-rendered from the "
+        "mirrored camera: the ground truth), ssr (screen-space ray marching).", choices=METHODS)
+    ssr_max_steps: int = _param(
+        REFLECTION, "int", 96,
+        "SSR: most steps a reflected ray takes through the depth buffer.", 8, 1024)
+    ssr_stride: float = _param(
+        REFLECTION, "float", 2.0,
+        "SSR: full-size pixels per step (the ray is then refined between its last two steps).", 1.0, 32.0)
+    ssr_thickness: float = _param(
+        REFLECTION, "float", 0.25,
+        "SSR: how far behind the depth buffer's surface a ray may pass and still hit it (world units).",
+        0.001, 10.0)
+    ssr_max_distance: float = _param(
+        REFLECTION, "float", 30.0,
+        "SSR: longest reflected ray, in world units.", 0.1, 1000.0)
     follow_target: str | None = _param(
         RENDER, "object", None,
         "Scene object whose lowest point sets the reflection plane (FollowTarget); none = the floor.")
@@ -147,10 +168,15 @@ def coerce(spec: Spec, value, where: str):
         if not isinstance(value, (list, tuple)) or len(value) != 3:
             fail(f"a color: three numbers in {spec.low:g} .. {spec.high:g}")
         return tuple(number(v) for v in value)
+    if spec.kind == "int":
+        if isinstance(value, bool) or not isinstance(value, int) or not spec.low <= value <= spec.high:
+            fail(f"an integer in {spec.range_text()}")
+        return value
     if spec.kind == "choice":
-        if isinstance(value, bool) or value not in spec.choices or isinstance(value, float) and not value.is_integer():
+        # 2.0 == 2 and True == 1 in Python: only values of the choices' own type may match.
+        if type(value) is not type(spec.choices[0]) or value not in spec.choices:
             fail(f"one of {spec.range_text()}")
-        return int(value)
+        return value
     if spec.kind == "object":
         if value is None or value in ("", "none"):
             return None
@@ -167,7 +193,7 @@ def parse_text(spec: Spec, text: str, where: str):
     try:
         if spec.kind == "float":
             value = float(text)
-        elif spec.kind == "choice":
+        elif spec.kind == "int" or spec.kind == "choice" and isinstance(spec.choices[0], int):
             value = int(text)
         elif spec.kind == "color":
             value = [float(part) for part in text.split(",")]
@@ -203,17 +229,6 @@ def _is_shipped_name(value: str) -> bool:
 def anchor_texture(value: str, base_dir: Path) -> str:
     """Turn a relative texture path into an absolute one; shipped names stay names."""
     return value if _is_shipped_name(value) else str((base_dir / value).resolve())
-
-
-def from_tables(tables: dict[str, dict], where: str) -> Params:
-    """Read parameters from a scene file's [sspr] and [floor] tables (their other keys are ignored
-    here; the scene loader owns them)."""
-    values = {}
-    for spec in SPECS.values():
-        table = tables.get(spec.group, {})
-        if spec.name in table:
-            values[spec.name] = coerce(spec, table[spec.name], f"{where}: [{spec.group}] {spec.name}")
-    return Params(**values)
 
 
 def markdown_table() -> str:

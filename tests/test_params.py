@@ -6,6 +6,7 @@ from pathlib import Path
 import pytest
 
 from sspr_gl.errors import UserError
+from sspr_gl.passes import REFLECTION_METHODS
 from sspr_gl.params import SPECS, Params, coerce, markdown_table, parse_assignments
 
 
@@ -14,17 +15,19 @@ def test_defaults_are_valid_and_documented():
     for spec in SPECS.values():
         assert getattr(params, spec.name) == spec.default
         assert spec.doc and spec.range_text()
-    assert set(SPECS) == {"follow_target", "follow_offset", "lr_stretch_threshold", "lr_stretch_intensity",
+    assert set(SPECS) == {"method", "ssr_max_steps", "ssr_stride", "ssr_thickness", "ssr_max_distance",
+                          "follow_target", "follow_offset", "lr_stretch_threshold", "lr_stretch_intensity",
                           "fade_vertical", "fade_horizontal", "final_color", "rt_scale", "noise_texture",
                           "noise_intensity", "sspr_intensity"}
 
 
-@pytest.mark.parametrize("name", [s.name for s in SPECS.values() if s.kind == "float"])
+@pytest.mark.parametrize("name", [s.name for s in SPECS.values() if s.kind in ("float", "int")])
 def test_numbers_take_their_bounds_and_refuse_beyond(name):
     spec = SPECS[name]
     assert coerce(spec, spec.low, name) == spec.low
     assert coerce(spec, spec.high, name) == spec.high
-    for bad in (spec.low - 1e-6, spec.high + 1e-6, math.nan, math.inf, True, "1", None):
+    step = 1 if spec.kind == "int" else 1e-6
+    for bad in (spec.low - step, spec.high + step, math.nan, math.inf, True, "1", None):
         with pytest.raises(UserError, match=name):
             coerce(spec, bad, name)
 
@@ -35,6 +38,14 @@ def test_rt_scale_is_one_of_the_choices():
     for bad in (0, 3, 16, 2.5, True, "2"):
         with pytest.raises(UserError, match="one of 1 / 2 / 4 / 8"):
             coerce(spec, bad, "rt_scale")
+
+
+def test_method_is_one_of_the_reflection_methods():
+    spec = SPECS["method"]
+    assert set(spec.choices) == set(REFLECTION_METHODS)
+    assert coerce(spec, "planar", "method") == "planar"
+    with pytest.raises(UserError, match="sspr / planar / ssr"):
+        coerce(spec, "cubemap", "method")
 
 
 def test_colour_needs_three_numbers_in_range():

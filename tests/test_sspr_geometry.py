@@ -48,14 +48,14 @@ def mirrored_face_mask(frame, face=FRONT_FACE) -> np.ndarray:
     view_proj = frame.view.view_proj
     uv, w = project(view_proj, mirror(face, frame.view.plane_y))
     assert (w > 0).all()
-    return polygon_mask(uv * frame.rt_size, frame.rt_size)
+    return polygon_mask(uv * frame.reflection_size, frame.reflection_size)
 
 
 @pytest.mark.parametrize("size", [(160, 120), (161, 97)])
 @pytest.mark.parametrize("rt_scale", [1, 2, 4, 8])
 def test_box_reflects_to_its_mirror_image_within_one_texel(ctx, write_scene, size, rt_scale):
     frame = render(ctx, write_scene(BOX_SCENE.format(extra="")), size, rt_scale=rt_scale)
-    assert frame.rt_size == (-(-size[0] // rt_scale), -(-size[1] // rt_scale))
+    assert frame.reflection_size == (-(-size[0] // rt_scale), -(-size[1] // rt_scale))
     covered = frame.buffers["hash"] != EMPTY_HASH
     expected = mirrored_face_mask(frame)
     assert expected.sum() >= 2, "the mirror image must cover texels for the test to mean anything"
@@ -87,8 +87,8 @@ def test_source_nearest_the_plane_wins(ctx, write_scene):
     sources = rt_sources(frame.buffers)
     on_wall = sources["world"][..., 2] < -1.0
     target_uv, _ = project(sources["view_proj"], mirror(sources["world"][on_wall], frame.view.plane_y))
-    target = np.floor(target_uv * frame.rt_size).astype(int)
-    inside = (target >= 0).all(axis=1) & (target < frame.rt_size).all(axis=1)
+    target = np.floor(target_uv * frame.reflection_size).astype(int)
+    inside = (target >= 0).all(axis=1) & (target < frame.reflection_size).all(axis=1)
     wall_hits = box_image[target[inside, 1], target[inside, 0]]
     assert wall_hits.sum() > 20, "the wall's sources must compete for the box's texels"
 
@@ -123,7 +123,7 @@ def test_every_source_mirrors_back_to_where_it_was_written(ctx, renderers, scene
         beyond = np.clip(np.abs(ndc[:, 0]) - params.lr_stretch_threshold, 0.0, 1.0)
         height = world[:, 1] - frame.view.plane_y
         ndc[:, 0] *= 1.0 + height * max(-forward_y, 0.0) * beyond * params.lr_stretch_intensity
-    target = (ndc * 0.5 + 0.5) * frame.rt_size
+    target = (ndc * 0.5 + 0.5) * frame.reflection_size
     centre = written[:, ::-1] + 0.5
     assert np.abs(target - centre).max() <= 1.0 + 1e-3
 
@@ -135,7 +135,7 @@ def test_fade_in_the_hash_follows_the_source_position(ctx, renderers):
     buffers = frame.buffers
     written = buffers["hash"] != EMPTY_HASH
     source = buffers["source"][written]
-    uv = (source + 0.5) / frame.rt_size
+    uv = (source + 0.5) / frame.reflection_size
     expected = (smoothstep(0.0, 0.6, 1.0 - uv[:, 1]) * smoothstep(0.0, 0.8, 1.0 - np.abs(uv[:, 0] * 2 - 1)))
     fade = buffers["hash"][written] & 0xFF
     assert np.abs(fade.astype(int) - np.round(expected * 255)).max() <= 1

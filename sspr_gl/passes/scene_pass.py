@@ -4,6 +4,7 @@ Reads: the scene's objects, uploaded once as one vertex buffer in world space.
 Writes: targets.color (RGBA8) and targets.depth (24-bit), cleared to the background first.
 The floor is left out on purpose: the SSPR passes must see what stands on it, not the floor
 itself, as in the seed, where the reflective surface is drawn after the reflection is made.
+The planar reference draws the same buffers again through `draw`, mirrored and clipped.
 """
 
 import moderngl
@@ -14,6 +15,8 @@ from ..gl.context import upload_matrix
 from ..scene import Scene
 from ..view import FrameView
 from .targets import FrameTargets
+
+GL_CLIP_DISTANCE0 = 0x3000  # moderngl has no name for it
 
 
 def bake(scene: Scene) -> tuple[np.ndarray, np.ndarray]:
@@ -53,10 +56,21 @@ class ScenePass:
                 index_buffer=ctx.buffer(indices), index_element_size=4)
 
     def run(self, targets: FrameTargets, view: FrameView):
-        targets.framebuffer.use()
-        targets.framebuffer.clear(*self.scene.background, 1.0, depth=1.0)
+        self.draw(targets.framebuffer, view.view_proj, (*self.scene.background, 1.0))
+
+    def draw(self, framebuffer: moderngl.Framebuffer, view_proj: np.ndarray, clear_color,
+             clip_plane: tuple[float, float, float, float] | None = None):
+        """Clear `framebuffer` to `clear_color` and draw the objects through `view_proj`, keeping
+        only what lies on the positive side of `clip_plane` (a, b, c, d: ax + by + cz + d >= 0)."""
+        framebuffer.use()
+        framebuffer.clear(*clear_color, depth=1.0)
         if self.vertex_array is None:
             return
         self.ctx.enable_only(moderngl.DEPTH_TEST)
-        self.program["view_proj"].write(upload_matrix(view.view_proj))
+        self.program["view_proj"].write(upload_matrix(view_proj))
+        self.program["clip_plane"].value = clip_plane or (0.0, 0.0, 0.0, 1.0)
+        if clip_plane is not None:
+            self.ctx.enable_direct(GL_CLIP_DISTANCE0)
         self.vertex_array.render(moderngl.TRIANGLES)
+        if clip_plane is not None:
+            self.ctx.disable_direct(GL_CLIP_DISTANCE0)

@@ -7,6 +7,7 @@ A scene file names only what the scene needs:
     [light]   direction, color, ambient
     [floor]   height, extent = [x, z], color, noise_tile, and the SSPR_Bump parameters
     [sspr]    SSPRRender parameter defaults for this scene (see params.py)
+    [reflection]  the reflection method and the SSR peer's settings
     [[objects]]  name, shape (box, sphere, ...) and its size keys, or mesh = "file.ply";
                  position, rotation (degrees about x, then y, then z), scale, color
 
@@ -63,10 +64,12 @@ def load_scene(name_or_path: str | None = None) -> Scene:
     light_table = root.table("light")
     floor_table = root.table("floor", {})
     sspr_table = root.table("sspr", {})
+    reflection_table = root.table("reflection", {})
     object_tables = root.take("objects", [])
     root.finish()
 
-    scene_params = _read_params(path, sspr_table, floor_table)
+    scene_params = _read_params(path, {params_module.RENDER: sspr_table, params_module.BUMP: floor_table,
+                                       params_module.REFLECTION: reflection_table})
     camera = _read_camera(camera_table)
     light = Light(
         direction=_unit(light_table, "direction"),
@@ -97,8 +100,8 @@ def load_scene(name_or_path: str | None = None) -> Scene:
     return scene
 
 
-def _read_params(path: Path, sspr_table: _Table, floor_table: _Table) -> params_module.Params:
-    tables = {params_module.RENDER: sspr_table, params_module.BUMP: floor_table}
+def _read_params(path: Path, tables: dict[str, _Table]) -> params_module.Params:
+    """The parameters in each group's table; [floor]'s other keys are left for the floor."""
     values = {}
     for spec in params_module.SPECS.values():
         table = tables[spec.group]
@@ -107,7 +110,8 @@ def _read_params(path: Path, sspr_table: _Table, floor_table: _Table) -> params_
             if spec.kind == "texture":
                 value = params_module.anchor_texture(value, path.parent)
             values[spec.name] = value
-    sspr_table.finish()
+    tables[params_module.RENDER].finish()
+    tables[params_module.REFLECTION].finish()
     return params_module.Params(**values)
 
 

@@ -1,8 +1,7 @@
 """Screen Space Planar Reflection: Clear -> Project -> Resolve, at RT size ceil(W/s) x ceil(H/s).
 
-Every reflection method takes the frame's colour and depth and gives one texture: premultiplied
-RGBA in the main camera's screen space, alpha = how much reflection is there. The floor pass,
-the dump and the metrics treat them all alike.
+Like every reflection method (see passes/__init__.py), it takes the frame's colour and depth and
+gives one texture: premultiplied RGBA in the main camera's screen space.
 
 Memory barriers follow from what each pass wrote and how the next one reads it:
 - Clear imageStores both images; Project's atomics must see projection's clear value and
@@ -15,9 +14,10 @@ them; GL orders framebuffer writes before later texture fetches, so that needs n
 """
 
 import moderngl
+import numpy as np
 
+from ...gl.readback import read_uint
 from ...params import Params
-from ...timing import PassTimer
 from ...view import FrameView
 from ..targets import FrameTargets
 from .clear import ClearPass
@@ -30,15 +30,16 @@ __all__ = ["SSPR", "SSPRTargets", "decode_sources", "rt_size"]
 
 class SSPR:
     name = "sspr"
+    bench_settings = ({"rt_scale": 1}, {"rt_scale": 2}, {"rt_scale": 4})
 
-    def __init__(self, ctx: moderngl.Context):
+    def __init__(self, ctx: moderngl.Context, scene_pass=None):
         self.ctx = ctx
         self.clear = ClearPass(ctx)
         self.project = ProjectPass(ctx)
         self.resolve = ResolvePass(ctx)
         self.targets: SSPRTargets | None = None
 
-    def run(self, frame: FrameTargets, view: FrameView, params: Params, timer: PassTimer) -> moderngl.Texture:
+    def run(self, frame: FrameTargets, view: FrameView, params: Params, timer) -> moderngl.Texture:
         size = rt_size(frame.size, params.rt_scale)
         if self.targets is None or self.targets.size != size:
             if self.targets is not None:
@@ -54,3 +55,7 @@ class SSPR:
             self.resolve.run(frame, self.targets)
         self.ctx.memory_barrier(moderngl.TEXTURE_FETCH_BARRIER_BIT | moderngl.TEXTURE_UPDATE_BARRIER_BIT)
         return self.targets.reflection
+
+    def dump(self) -> dict[str, np.ndarray]:
+        hashes = read_uint(self.targets.projection)
+        return {"hash": hashes, "source": decode_sources(hashes)}
