@@ -2,6 +2,7 @@
 
     sspr render [SCENE] --out DIR [--size WxH] [--camera-pos x,y,z] [--camera-target x,y,z]
                 [--camera-up x,y,z] [--fov DEG] [--set name=value]... [--dump] [--reference]
+    sspr bench [--scenes SCENE...] [--sizes WxH...] [--quick] [--runs N] --out DIR
     sspr params
 
 Bad input of any kind (flags, scene files, parameters, a missing GL driver) ends with one line
@@ -17,7 +18,7 @@ import math
 import sys
 from pathlib import Path
 
-from . import metrics
+from . import bench, metrics
 from . import params as params_module
 from .errors import UserError
 from .frame import Frame, Renderer
@@ -47,6 +48,16 @@ def _vec3(text: str) -> tuple[float, float, float]:
     if len(values) != 3 or not all(math.isfinite(v) for v in values):
         raise argparse.ArgumentTypeError(f"expected three finite numbers x,y,z, got {text!r}")
     return values
+
+
+def _positive_int(text: str) -> int:
+    try:
+        value = int(text)
+    except ValueError:
+        value = 0
+    if value < 1:
+        raise argparse.ArgumentTypeError(f"expected a whole number of at least 1, got {text!r}")
+    return value
 
 
 def _fov(text: str) -> float:
@@ -82,6 +93,21 @@ def build_parser() -> argparse.ArgumentParser:
                         help="also render the planar reference: writes reference.png, error.png (FLIP "
                              "heat map) and the error metrics in render.json")
     render.set_defaults(run=run_render)
+
+    bench = commands.add_parser("bench", help="speed against error, and how the cost scales",
+                                description="Time every reflection method and measure its error "
+                                            "against the planar reference; writes report.md, "
+                                            "results.json, speed_vs_error.png and scaling.png.")
+    bench.add_argument("--scenes", nargs="+", metavar="SCENE",
+                       help="scenes to measure (default: default hall dense; with --quick: default hall)")
+    bench.add_argument("--sizes", nargs="+", type=_size, metavar="WxH",
+                       help="image sizes (default: 640x360 1280x720; with --quick: 320x180)")
+    bench.add_argument("--quick", action="store_true",
+                       help="fewer runs, scenes, sizes and triangle counts: a couple of minutes on a CPU")
+    bench.add_argument("--runs", type=_positive_int, metavar="N",
+                       help="timed frames per configuration (default 15; with --quick 3)")
+    bench.add_argument("--out", required=True, type=Path, metavar="DIR", help="output directory")
+    bench.set_defaults(run=run_bench)
 
     listing = commands.add_parser("params", help="list the parameters, their defaults and ranges",
                                   description="Print the parameter table (Markdown).")
@@ -124,6 +150,19 @@ def run_render(args) -> None:
         outputs["buffers.npz"] = lambda path: save_npz(path, frame.buffers)
     write_outputs(args.out, outputs)
     print(f"wrote {', '.join(outputs)} to {args.out}")
+
+
+def run_bench(args) -> None:
+    plan = bench.Plan.make(args.scenes, args.sizes, args.quick, args.runs)
+    for name in plan.scenes:
+        load_scene(name)  # an unknown or broken scene fails now, not an hour in
+    ctx = create_headless_context()
+    try:
+        data = bench.run(ctx, plan)
+    finally:
+        ctx.release()
+    write_outputs(args.out, bench.outputs(data, "sspr " + " ".join(sys.argv[1:])))
+    print(f"wrote report.md, results.json, speed_vs_error.png, scaling.png to {args.out}")
 
 
 def render_record(scene, frame: Frame, ctx, timer) -> dict:

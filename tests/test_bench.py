@@ -1,0 +1,43 @@
+"""`sspr bench --quick` end to end on a tiny size: it writes every file, and the numbers in them
+are the ones the results say."""
+
+import json
+
+from PIL import Image
+
+from sspr_gl.bench import configurations
+from test_cli import run_sspr
+
+
+def test_quick_bench_writes_report_results_and_plots(tmp_path):
+    out = tmp_path / "bench"
+    result = run_sspr("bench", "--quick", "--sizes", "48x32", "--scenes", "default", "--runs", "1", "--out", out)
+    assert result.returncode == 0, result.stderr
+    assert sorted(p.name for p in out.iterdir()) == ["report.md", "results.json", "scaling.png", "speed_vs_error.png"]
+
+    data = json.loads((out / "results.json").read_text())
+    assert data["device"]["GL_RENDERER"] and data["clock"]
+    labels = [row["label"] for row in data["results"]]
+    assert labels == [config["label"] for config in configurations()]
+    assert {"sspr rt_scale=1", "sspr rt_scale=2", "sspr rt_scale=4", "planar", "ssr rt_scale=1"} <= set(labels)
+    for row in data["results"]:
+        assert row["reflection_ms"] >= 0 and row["frame_ms"] >= row["reflection_ms"]
+        assert 0 <= row["metrics"]["coverage"] <= 1
+    planar = next(row for row in data["results"] if row["method"] == "planar")
+    assert planar["metrics"]["rmse_floor"] == 0.0  # the reference measured against itself
+    triangles = sorted({row["triangles"] for row in data["triangle_scaling"]})
+    assert triangles[0] < 20_000 and triangles[-1] > 200_000
+    assert len(data["resolution_scaling"]) == 9
+
+    report = (out / "report.md").read_text()
+    assert data["device"]["GL_RENDERER"] in report and data["clock"] in report
+    assert report.count("| default | 48x32 |") == len(labels)
+    for name in ("speed_vs_error.png", "scaling.png"):
+        with Image.open(out / name) as image:
+            assert image.size[0] > 400
+
+
+def test_bench_refuses_an_unknown_scene_before_running(tmp_path):
+    result = run_sspr("bench", "--quick", "--scenes", "nosuch", "--out", tmp_path / "bench")
+    assert result.returncode == 2 and "unknown scene 'nosuch'" in result.stderr
+    assert not (tmp_path / "bench").exists()
