@@ -221,32 +221,40 @@ def _grouped(rows, key):
 
 
 def plot_speed_vs_error(data: dict, path: Path):
-    figure = Figure(figsize=(8, 5.5))
-    axes = figure.subplots()
+    """One panel per scene and size: each configuration's reflection time against its error on
+    the available floor pixels, the Pareto view to tune by (down and left is better)."""
+    scenes = list(dict.fromkeys(row["scene"] for row in data["results"]))
+    sizes = list(dict.fromkeys(tuple(row["size"]) for row in data["results"]))
+    figure = Figure(figsize=(max(4.2 * len(sizes), 7.0), 3.4 * len(scenes) + 0.8))
+    panels = figure.subplots(len(scenes), len(sizes), squeeze=False, sharey=True)
     methods = list(REFLECTION_METHODS)
-    markers = dict(zip(sorted({(r["scene"], tuple(r["size"])) for r in data["results"]}), "osD^vP*X"))
     for row in data["results"]:
         error = row["metrics"]["rmse_available"]
         if error is None:
             continue
-        color = f"C{methods.index(row['method'])}"
-        axes.scatter(row["reflection_ms"], error, color=color, marker=markers[(row["scene"], tuple(row["size"]))],
-                     s=50, edgecolor="black", linewidth=0.5)
-        axes.annotate(row["label"].replace("rt_scale=", "rt"), (row["reflection_ms"], error),
-                      textcoords="offset points", xytext=(5, 3), fontsize=7)
-    for (scene, size), marker in markers.items():
-        axes.scatter([], [], marker=marker, color="gray", label=f"{scene} {size[0]}x{size[1]}")
-    for index, method in enumerate(methods):
-        axes.scatter([], [], marker="s", color=f"C{index}", label=method)
-    axes.set_xscale("log")
-    axes.xaxis.set_minor_formatter(NullFormatter())
-    axes.set_xlabel(f"reflection time per frame, ms (log)\n{data['clock']}", fontsize=8)
-    axes.set_ylabel("RMSE against the planar reference, available floor pixels")
-    axes.set_title(f"Speed against error — {data['device']['GL_RENDERER']}", fontsize=9)
-    axes.grid(True, which="both", alpha=0.3)
-    axes.legend(fontsize=7, loc="best")
-    figure.tight_layout()
-    figure.savefig(path, format="png", dpi=110)
+        axes = panels[scenes.index(row["scene"])][sizes.index(tuple(row["size"]))]
+        axes.scatter(row["reflection_ms"], error, color=f"C{methods.index(row['method'])}", s=40,
+                     edgecolor="black", linewidth=0.5, label=row["method"])
+        axes.annotate(row["label"].replace(" rt_scale=", " rt").replace(" ssr_", " "),
+                      (row["reflection_ms"], error), textcoords="offset points", xytext=(4, 3), fontsize=7)
+    for r, scene in enumerate(scenes):
+        for c, size in enumerate(sizes):
+            axes = panels[r][c]
+            axes.set_xscale("log")
+            axes.xaxis.set_minor_formatter(NullFormatter())
+            axes.set_title(f"{scene} {size[0]}x{size[1]}", fontsize=9)
+            axes.grid(True, which="both", alpha=0.3)
+            axes.margins(x=0.25, y=0.15)
+            if c == 0:
+                axes.set_ylabel("RMSE, available pixels", fontsize=8)
+            if r == len(scenes) - 1:
+                axes.set_xlabel("reflection ms per frame (log)", fontsize=8)
+    handles = {label: handle for axes in panels.flat for handle, label in zip(*axes.get_legend_handles_labels())}
+    figure.legend(handles.values(), handles.keys(), loc="lower center", ncol=len(handles), fontsize=8)
+    figure.suptitle(f"Speed against error (truth: planar reference) on {data['device']['GL_RENDERER']}\n"
+                    f"{data['clock']}", fontsize=8)
+    figure.tight_layout(rect=(0, 0.04, 1, 1))
+    figure.savefig(path, format="png", dpi=100)
 
 
 def plot_scaling(data: dict, path: Path):

@@ -103,8 +103,8 @@ class Params:
         "FinalColor: RGB tint multiplied into the reflection.", 0.0, 1.0)
     rt_scale: int = _param(
         RENDER, "choice", 2,
-        "RTScale: the reflection is computed at ceil(W/scale) x ceil(H/scale). Higher is faster "
-        "and blurrier, and flickers more in motion.", choices=RT_SCALES)
+        "RTScale: the reflection is computed at ceil(W/scale) x ceil(H/scale) (SSPR, and SSR "
+        "too). Higher is faster and blurrier, and flickers more in motion.", choices=RT_SCALES)
     noise_texture: str = _param(
         BUMP, "texture", "ripples",
         "SSPR_Bump distortion noise: the name of a texture in scenes/textures/ or an image path "

@@ -20,7 +20,8 @@ from .targets import FrameTargets
 
 class ScreenSpaceRayMarch:
     name = "ssr"
-    bench_settings = ({"rt_scale": 1}, {"rt_scale": 2})
+    # The default budget, and one that reaches twice as far in as many steps.
+    bench_settings = ({"rt_scale": 1}, {"rt_scale": 2}, {"rt_scale": 2, "ssr_stride": 4.0})
 
     def __init__(self, ctx: moderngl.Context, scene_pass: ScenePass):
         self.ctx = ctx
