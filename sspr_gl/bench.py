@@ -144,7 +144,7 @@ def run(ctx, plan: Plan) -> dict:
     progress.close()
 
     return {
-        "date": datetime.datetime.now(datetime.timezone.utc).isoformat(timespec="seconds"),
+        "date": datetime.datetime.now(datetime.UTC).isoformat(timespec="seconds"),
         "device": renderer_info(ctx),
         "clock": timer_for(ctx).clock,
         "warmup_frames": plan.warmup,
@@ -201,7 +201,7 @@ def report_markdown(data: dict, command: str) -> str:
               "| size | " + " | ".join(f"{label} ms (ns/pixel)" for label in _labels(data["resolution_scaling"]))
               + " |",
               "|---|" + "---:|" * len(_labels(data["resolution_scaling"]))]
-    for pixels, rows in _grouped(data["resolution_scaling"], "pixels"):
+    for _, rows in _grouped(data["resolution_scaling"], "pixels"):
         size = rows[0]["size"]
         lines.append(f"| {size[0]}x{size[1]} | " + " | ".join(
             f"{_number(r['reflection_ms'], 2)} ({_number(r['reflection_ns_per_pixel'], 1)})" for r in rows) + " |")

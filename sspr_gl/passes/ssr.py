@@ -23,7 +23,7 @@ class ScreenSpaceRayMarch:
     # The default budget, and one that reaches twice as far in as many steps.
     bench_settings = ({"rt_scale": 1}, {"rt_scale": 2}, {"rt_scale": 2, "ssr_stride": 4.0})
 
-    def __init__(self, ctx: moderngl.Context, scene_pass: ScenePass):
+    def __init__(self, ctx: moderngl.Context, scene_pass: ScenePass):  # reads colour and depth only
         self.ctx = ctx
         self.shader = compute_shader(ctx, "ssr.comp")
         self.reflection: moderngl.Texture | None = None

@@ -32,7 +32,7 @@ class SSPR:
     name = "sspr"
     bench_settings = ({"rt_scale": 1}, {"rt_scale": 2}, {"rt_scale": 4})
 
-    def __init__(self, ctx: moderngl.Context, scene_pass=None):
+    def __init__(self, ctx: moderngl.Context, scene_pass):  # reads colour and depth only, not the scene
         self.ctx = ctx
         self.clear = ClearPass(ctx)
         self.project = ProjectPass(ctx)
