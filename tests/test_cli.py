@@ -168,3 +168,20 @@ def run_in_process(argv):
         except SystemExit as exit_:
             code = exit_.code
     return code, stderr.getvalue()
+
+
+def test_reference_flag_writes_the_reference_its_error_map_and_metrics(tmp_path):
+    out = tmp_path / "out"
+    result = run_sspr("render", "hall", "--out", out, "--size", "80x60", "--reference", "--set", "method=ssr")
+    assert result.returncode == 0, result.stderr
+    assert sorted(p.name for p in out.iterdir()) == ["error.png", "final.png", "reference.png",
+                                                     "reflection.png", "render.json"]
+    record = json.loads((out / "render.json").read_text())
+    assert record["params"]["method"] == "ssr" and "ssr" in record["timing"]["passes_ms"]
+    scores = record["metrics"]
+    assert {"coverage", "holes", "leak", "rmse_available", "psnr_available", "rmse_floor", "psnr_floor",
+            "flip", "ssim"} <= set(scores)
+    assert scores["available_pixels"] <= scores["floor_pixels"]
+    assert scores["coverage"] + scores["holes"] == 1.0
+    with Image.open(out / "error.png") as heat_map:
+        assert heat_map.size == (80, 60)
