@@ -15,6 +15,7 @@ from __future__ import annotations
 import argparse
 import json
 import math
+import shlex
 import sys
 from pathlib import Path
 
@@ -161,7 +162,7 @@ def run_bench(args) -> None:
         data = bench.run(ctx, plan)
     finally:
         ctx.release()
-    write_outputs(args.out, bench.outputs(data, "sspr " + " ".join(sys.argv[1:])))
+    write_outputs(args.out, bench.outputs(data, args.command_line))
     print(f"wrote report.md, results.json, speed_vs_error.png, scaling.png to {args.out}")
 
 
@@ -184,8 +185,9 @@ def render_record(scene, frame: Frame, ctx, timer) -> dict:
 
 
 def main(argv: list[str] | None = None) -> int:
-    parser = build_parser()
-    args = parser.parse_args(argv)
+    argv = sys.argv[1:] if argv is None else argv
+    args = build_parser().parse_args(argv)
+    args.command_line = shlex.join(["sspr", *argv])
     try:
         args.run(args)
     except UserError as error:

@@ -76,6 +76,8 @@ BAD_SCENES = {
                      '[[objects]]\nname = "statue"\nmesh = "nowhere.ply"\n', "objects[0]", "nowhere.ply"),
     "unknown shape": ('[camera]\nposition = [0, 1, 5]\ntarget = [0, 0, 0]\n[light]\ndirection = [0, -1, 0]\n'
                       '[[objects]]\nname = "thing"\nshape = "teapot"\n', "objects[0]", "teapot"),
+    "misspelt parameter": ('[camera]\nposition = [0, 1, 5]\ntarget = [0, 0, 0]\n[light]\ndirection = [0, -1, 0]\n'
+                           '[sspr]\nrt_scal = 2\n', "[sspr]", "'rt_scal' (known: follow_target,"),
     "bad parameter": ('[camera]\nposition = [0, 1, 5]\ntarget = [0, 0, 0]\n[light]\ndirection = [0, -1, 0]\n'
                       '[sspr]\nrt_scale = 3\n', "[sspr] rt_scale", "3"),
     "nan parameter": ('[camera]\nposition = [0, 1, 5]\ntarget = [0, 0, 0]\n[light]\ndirection = [0, -1, 0]\n'
@@ -182,6 +184,6 @@ def test_reference_flag_writes_the_reference_its_error_map_and_metrics(tmp_path)
     assert {"coverage", "holes", "leak", "rmse_available", "psnr_available", "rmse_floor", "psnr_floor",
             "flip", "ssim"} <= set(scores)
     assert scores["available_pixels"] <= scores["floor_pixels"]
-    assert scores["coverage"] + scores["holes"] == 1.0
+    assert scores["coverage"] + scores["holes"] == pytest.approx(1.0)
     with Image.open(out / "error.png") as heat_map:
         assert heat_map.size == (80, 60)

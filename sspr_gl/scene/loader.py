@@ -105,6 +105,7 @@ def _read_params(path: Path, tables: dict[str, _Table]) -> params_module.Params:
     values = {}
     for spec in params_module.SPECS.values():
         table = tables[spec.group]
+        table.known.append(spec.name)
         if spec.name in table.data:
             value = params_module.coerce(spec, table.take(spec.name), f"{table.where} {spec.name}")
             if spec.kind == "texture":
@@ -208,7 +209,8 @@ class _Table:
     def finish(self):
         if self.data:
             unknown = ", ".join(repr(key) for key in self.data)
-            raise UserError(f"{self.where}: unknown key {unknown} (known: {', '.join(self.known)})")
+            known = ", ".join(dict.fromkeys(self.known))
+            raise UserError(f"{self.where}: unknown key {unknown} (known: {known})")
 
     def string(self, key: str, default=MISSING) -> str:
         value = self.take(key, default)
