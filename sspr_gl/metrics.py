@@ -25,33 +25,27 @@ from .frame import Frame, Renderer
 from .passes.planar import mirror_matrix
 from .scene import Floor
 
-# Relative difference of view distance under which the main camera's depth buffer is taken to
-# hold the mirror's world point. Wide enough for a surface's slope across one pixel, far narrower
-# than the gap between an occluder and what it hides.
+# How far (relative to its distance from the eye) the point the main depth buffer holds may be
+# from the mirror's world point and still count as that point: wide enough for a surface's slope
+# across one pixel, far narrower than the gap between an occluder and what it hides.
 AVAILABLE_DEPTH_TOLERANCE = 0.02
 
 
-def pixel_rays(size: tuple[int, int], view_proj: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """World-space origin and direction (h, w, 3) of the ray through each pixel centre."""
-    width, height = size
-    x, y = np.meshgrid((np.arange(width) + 0.5) / width, (np.arange(height) + 0.5) / height)
-    inverse = np.linalg.inv(view_proj)
-
-    def unproject(z):
-        ndc = np.stack([x * 2 - 1, y * 2 - 1, np.full_like(x, z), np.ones_like(x)], axis=-1)
-        point = ndc @ inverse.T
-        return point[..., :3] / point[..., 3:]
-    near, far = unproject(-1.0), unproject(1.0)
-    return near, far - near
-
-
 def world_from_depth(depth: np.ndarray, view_proj: np.ndarray) -> np.ndarray:
-    """World points (h, w, 3) from a depth buffer drawn through `view_proj`."""
+    """World points (h, w, 3) at the pixel centres of a depth buffer drawn through `view_proj`."""
     height, width = depth.shape
     x, y = np.meshgrid((np.arange(width) + 0.5) / width, (np.arange(height) + 0.5) / height)
     ndc = np.stack([x * 2 - 1, y * 2 - 1, depth.astype(np.float64) * 2 - 1, np.ones_like(x)], axis=-1)
     point = ndc @ np.linalg.inv(view_proj).T
     return point[..., :3] / point[..., 3:]
+
+
+def pixel_rays(size: tuple[int, int], view_proj: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """World-space origin (on the near plane) and direction (to the far plane), (h, w, 3), of the
+    ray through each pixel centre."""
+    width, height = size
+    near = world_from_depth(np.zeros((height, width)), view_proj)
+    return near, world_from_depth(np.ones((height, width)), view_proj) - near
 
 
 def to_depth(points: np.ndarray, view_proj: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
