@@ -86,10 +86,10 @@ def scaling_scene(subdivisions: int) -> Scene:
 
 def time_frames(renderer: Renderer, size, params, plan: Plan) -> dict[str, float]:
     for _ in range(plan.warmup):
-        renderer.render(size, params)
+        renderer.draw(size, params)
     timer = timer_for(renderer.ctx)
     for _ in range(plan.runs):
-        renderer.render(size, params, timer=timer)
+        renderer.draw(size, params, timer=timer)
     passes = timer.medians()
     return {
         "passes_ms": passes,

@@ -130,7 +130,7 @@ def run_render(args) -> None:
     ctx = create_headless_context()
     try:
         renderer = Renderer(ctx, scene)
-        renderer.render(args.size, params)  # warm-up: shader compiles and first uploads
+        renderer.draw(args.size, params)  # warm-up: shader compiles and first uploads
         timer = timer_for(ctx)
         frame = renderer.render(args.size, params, timer=timer, dump=args.dump or args.reference)
         record = render_record(scene, frame, ctx, timer)

@@ -63,10 +63,23 @@ class Renderer:
             self.targets = new
         return self.targets
 
+    def draw(self, size: tuple[int, int], params: Params | None = None, camera: Camera | None = None,
+             *, timer=None) -> FrameView:
+        """Draw one frame at `size` (width, height) and read nothing back: for timing and for
+        showing. The scene's own params and camera unless given; a `timer` (see timing.py) times
+        each pass, and without one nothing waits on the GPU."""
+        view, _, _ = self._draw(size, params, camera, timer, dump=False)
+        return view
+
     def render(self, size: tuple[int, int], params: Params | None = None, camera: Camera | None = None,
                *, timer=None, dump: bool = False) -> Frame:
-        """Render one frame at `size` (width, height); the scene's own params and camera unless
-        given. A `timer` (see timing.py) times each pass; without one nothing waits on the GPU."""
+        """Draw one frame as `draw` does and read back the final image and the reflection, and
+        with `dump` every buffer the passes read and wrote."""
+        view, reflection, buffers = self._draw(size, params, camera, timer, dump)
+        return Frame(view=view, params=params or self.scene.params, final=read_rgba(self.targets.color),
+                     reflection=read_rgba(reflection), buffers=buffers)
+
+    def _draw(self, size, params, camera, timer, dump):
         params = params or self.scene.params
         timer = timer or NoTimer()
         view = FrameView.of(camera or self.scene.camera, size, self.scene.plane_height(params))
@@ -80,8 +93,7 @@ class Renderer:
         with timer.measure("floor"):
             self.floor_pass.run(targets, view, reflection, params)
         timer.end_frame()
-        return Frame(view=view, params=params, final=read_rgba(targets.color),
-                     reflection=read_rgba(reflection), buffers=buffers)
+        return view, reflection, buffers
 
     def _dump_buffers(self, targets: FrameTargets, view: FrameView, method, reflection) -> dict[str, np.ndarray]:
         """Everything the passes read and wrote, read back before the floor is drawn over the colour."""

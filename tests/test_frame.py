@@ -1,4 +1,4 @@
-"""A frame creates no GPU object: only a change of size or RT size re-makes targets."""
+"""Drawing a frame creates no GPU object: only a change of size or RT size re-makes targets."""
 
 import pytest
 
@@ -22,14 +22,14 @@ def creations(ctx, monkeypatch):
 def test_frames_make_no_gpu_objects(renderers, creations):
     renderer = renderers("default")
     params = renderer.scene.params
-    renderer.render((64, 48), params)
+    renderer.draw((64, 48), params)
     creations.clear()
-    renderer.render((64, 48), params)
-    renderer.render((64, 48), params.replace(fade_vertical=0.5, lr_stretch_intensity=1.0))
+    renderer.draw((64, 48), params)
+    renderer.draw((64, 48), params.replace(fade_vertical=0.5, lr_stretch_intensity=1.0))
     assert creations == []
 
-    renderer.render((64, 48), params.replace(rt_scale=4))
+    renderer.draw((64, 48), params.replace(rt_scale=4))
     assert sorted(creations) == ["texture", "texture"]  # the SSPR's projection and reflection
     creations.clear()
-    renderer.render((80, 48), params.replace(rt_scale=4))
+    renderer.draw((80, 48), params.replace(rt_scale=4))
     assert sorted(creations) == ["depth_texture", "framebuffer", "texture", "texture", "texture"]

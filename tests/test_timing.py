@@ -12,7 +12,7 @@ def test_wall_timer_keeps_every_frame(ctx, renderers):
     timer = WallTimer(ctx)
     renderer = renderers("default")
     for _ in range(3):
-        renderer.render((48, 32), timer=timer)
+        renderer.draw((48, 32), timer=timer)
     assert {name: len(values) for name, values in timer.samples_ms.items()} == {
         "scene": 3, "sspr_clear": 3, "sspr_project": 3, "sspr_resolve": 3, "floor": 3}
     assert all(value >= 0 for value in timer.medians().values())
@@ -23,7 +23,7 @@ def test_query_ring_reads_results_frames_later_and_reuses_its_queries(ctx, rende
     renderer = renderers("default")
     frames = QueryTimer.RING + 3
     for frame in range(frames):
-        renderer.render((48, 32), renderer.scene.params.replace(method="planar"), timer=timer)
+        renderer.draw((48, 32), renderer.scene.params.replace(method="planar"), timer=timer)
         if frame == 0:
             queries = {name: list(ring) for name, ring in timer.queries.items()}
         # Each pass's results are read once their query comes round again: never more than a
