@@ -33,3 +33,14 @@ def test_frames_make_no_gpu_objects(renderers, creations):
     creations.clear()
     renderer.draw((80, 48), params.replace(rt_scale=4))
     assert sorted(creations) == ["depth_texture", "framebuffer", "texture", "texture", "texture"]
+
+
+def test_each_method_allocates_once_on_first_use(renderers, creations):
+    renderer = renderers("hall")
+    for method in ("planar", "ssr"):
+        params = renderer.scene.params.replace(method=method)
+        renderer.draw((64, 48), params)
+        creations.clear()
+        renderer.draw((64, 48), params)
+        renderer.draw((64, 48), params.replace(follow_offset=0.1))
+        assert creations == [], method
