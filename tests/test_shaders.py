@@ -1,10 +1,15 @@
 """The shader loader: includes expanded once, defines after #version, errors that name files."""
 
+import shutil
+from pathlib import Path
+
 import moderngl
 import pytest
 
 from sspr_gl import resources
 from sspr_gl.gl import shaders
+
+DATA = Path(__file__).parent / "data"
 
 
 def test_include_expands_once_and_defines_follow_version():
@@ -24,9 +29,13 @@ def test_every_shader_file_compiles(ctx):
         shaders.program(ctx, vertex.name, vertex.with_suffix(".frag").name).release()
 
 
-def test_compile_error_names_the_source_files(ctx, monkeypatch):
-    broken = "#version 430\n#include \"sspr_hash.glsl\"\nlayout(local_size_x = 1) in;\nvoid main() { nope(); }\n"
-    monkeypatch.setattr(shaders, "_read", lambda name: broken if name == "broken.comp" else
-                        (resources.glsl_dir() / name).read_text())
-    with pytest.raises(moderngl.Error, match=r"0=broken\.comp, 1=sspr_hash\.glsl"):
-        shaders.compute_shader(ctx, "broken.comp")
+def test_compile_error_names_the_source_files(ctx, monkeypatch, tmp_path):
+    shutil.copy(DATA / "broken.comp", tmp_path)  # calls a function that does not exist
+    shutil.copy(resources.glsl_dir() / "sspr_hash.glsl", tmp_path)
+    monkeypatch.setattr(resources, "glsl_dir", lambda: tmp_path)
+    shaders._read.cache_clear()
+    try:
+        with pytest.raises(moderngl.Error, match=r"0=broken\.comp, 1=sspr_hash\.glsl"):
+            shaders.compute_shader(ctx, "broken.comp")
+    finally:
+        shaders._read.cache_clear()

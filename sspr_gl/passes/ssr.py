@@ -15,7 +15,7 @@ from ..view import FrameView
 from .compute import compute_shader, dispatch
 from .scene_pass import ScenePass
 from .sspr.targets import rt_size
-from .targets import FrameTargets
+from .targets import FrameTargets, reflection_texture
 
 
 class ScreenSpaceRayMarch:
@@ -33,9 +33,7 @@ class ScreenSpaceRayMarch:
         if self.reflection is None or self.reflection.size != size:
             if self.reflection is not None:
                 self.reflection.release()
-            self.reflection = self.ctx.texture(size, 4)
-            self.reflection.filter = (moderngl.LINEAR, moderngl.LINEAR)
-            self.reflection.repeat_x = self.reflection.repeat_y = False
+            self.reflection = reflection_texture(self.ctx, size)
         shader = self.shader
         shader["view"].write(upload_matrix(view.view))
         shader["proj"].write(upload_matrix(view.proj))

@@ -1,4 +1,5 @@
-"""The full-size targets of a frame, made once per size."""
+"""The targets the passes share: the frame's full-size colour and depth, and the texture type
+every reflection method hands to the floor pass. Made once per size, never per frame."""
 
 import moderngl
 
@@ -21,3 +22,12 @@ class FrameTargets:
     def release(self):
         for resource in (self.framebuffer, self.color, self.depth):
             resource.release()
+
+
+def reflection_texture(ctx: moderngl.Context, size: tuple[int, int]) -> moderngl.Texture:
+    """An RGBA8 reflection (premultiplied), filtered bilinearly and clamped at the screen edge
+    when the floor pass looks it up."""
+    texture = ctx.texture(size, 4)
+    texture.filter = (moderngl.LINEAR, moderngl.LINEAR)
+    texture.repeat_x = texture.repeat_y = False
+    return texture

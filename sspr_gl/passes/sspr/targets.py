@@ -6,6 +6,7 @@ import moderngl
 import numpy as np
 
 from ...errors import UserError
+from ..targets import reflection_texture
 
 # The hash keeps 12 bits for each source coordinate (glsl/sspr_hash.glsl).
 MAX_RT_SIZE = 4096
@@ -33,9 +34,7 @@ class SSPRTargets:
     def __init__(self, ctx: moderngl.Context, size: tuple[int, int]):
         self.size = size
         self.projection = ctx.texture(size, 1, dtype="u4")  # r32ui
-        self.reflection = ctx.texture(size, 4)  # rgba8, premultiplied
-        self.reflection.filter = (moderngl.LINEAR, moderngl.LINEAR)
-        self.reflection.repeat_x = self.reflection.repeat_y = False
+        self.reflection = reflection_texture(ctx, size)
 
     def release(self):
         self.projection.release()
