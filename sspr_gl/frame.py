@@ -18,7 +18,7 @@ from .params import Params
 from .passes import REFLECTION_METHODS
 from .passes.floor import FloorPass
 from .passes.scene_pass import ScenePass
-from .passes.targets import FrameTargets
+from .passes.targets import FrameTargets, remade
 from .scene import Camera, Scene
 from .timing import NoTimer
 from .view import FrameView
@@ -52,17 +52,6 @@ class Renderer:
             self.methods[name] = REFLECTION_METHODS[name](self.ctx, self.scene_pass)
         return self.methods[name]
 
-    def _targets(self, size: tuple[int, int]) -> FrameTargets:
-        if self.targets is None or self.targets.size != size:
-            new = FrameTargets(self.ctx, size)
-            # moderngl re-binds the current framebuffer after making one; the current one must
-            # never be a released one, so bind the new targets before releasing the old.
-            new.framebuffer.use()
-            if self.targets is not None:
-                self.targets.release()
-            self.targets = new
-        return self.targets
-
     def draw(self, size: tuple[int, int], params: Params | None = None, camera: Camera | None = None,
              *, timer=None) -> FrameView:
         """Draw one frame at `size` (width, height) and read nothing back: for timing and for
@@ -83,7 +72,7 @@ class Renderer:
         params = params or self.scene.params
         timer = timer or NoTimer()
         view = FrameView.of(camera or self.scene.camera, size, self.scene.plane_height(params))
-        targets = self._targets(size)
+        targets = self.targets = remade(self.targets, size, lambda size: FrameTargets(self.ctx, size))
         method = self.method(params.method)
 
         with timer.measure("scene"):

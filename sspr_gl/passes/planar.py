@@ -15,7 +15,7 @@ from ..gl.readback import read_depth
 from ..params import Params
 from ..view import FrameView
 from .scene_pass import ScenePass
-from .targets import FrameTargets
+from .targets import FrameTargets, remade
 
 
 def mirror_matrix(plane_y: float) -> np.ndarray:
@@ -35,11 +35,7 @@ class PlanarReflection:
         self.targets: FrameTargets | None = None
 
     def run(self, frame: FrameTargets, view: FrameView, params: Params, timer) -> moderngl.Texture:
-        if self.targets is None or self.targets.size != frame.size:
-            new = FrameTargets(self.ctx, frame.size)
-            if self.targets is not None:
-                self.targets.release()
-            self.targets = new
+        self.targets = remade(self.targets, frame.size, lambda size: FrameTargets(self.ctx, size))
         with timer.measure("planar"):
             if view.camera.position[1] > view.plane_y:
                 self.scene_pass.draw(self.targets.framebuffer, view.view_proj @ mirror_matrix(view.plane_y),

@@ -15,7 +15,7 @@ from ..view import FrameView
 from .compute import compute_shader, dispatch
 from .scene_pass import ScenePass
 from .sspr.targets import rt_size
-from .targets import FrameTargets, reflection_texture
+from .targets import FrameTargets, reflection_texture, remade
 
 
 class ScreenSpaceRayMarch:
@@ -30,10 +30,7 @@ class ScreenSpaceRayMarch:
 
     def run(self, frame: FrameTargets, view: FrameView, params: Params, timer) -> moderngl.Texture:
         size = rt_size(frame.size, params.rt_scale)
-        if self.reflection is None or self.reflection.size != size:
-            if self.reflection is not None:
-                self.reflection.release()
-            self.reflection = reflection_texture(self.ctx, size)
+        self.reflection = remade(self.reflection, size, lambda size: reflection_texture(self.ctx, size))
         shader = self.shader
         shader["view"].write(upload_matrix(view.view))
         shader["proj"].write(upload_matrix(view.proj))

@@ -18,6 +18,9 @@ class FrameTargets:
         self.depth.compare_func = ""  # sampled as plain depth values; with compare on, reads are undefined
         self.depth.filter = (moderngl.NEAREST, moderngl.NEAREST)
         self.framebuffer = ctx.framebuffer(color_attachments=[self.color], depth_attachment=self.depth)
+        # moderngl re-binds the current framebuffer after making one, so the current one must
+        # never be a released one: bind this one now, and the targets it replaces can go.
+        self.framebuffer.use()
 
     def release(self):
         for resource in (self.framebuffer, self.color, self.depth):
@@ -31,3 +34,13 @@ def reflection_texture(ctx: moderngl.Context, size: tuple[int, int]) -> moderngl
     texture.filter = (moderngl.LINEAR, moderngl.LINEAR)
     texture.repeat_x = texture.repeat_y = False
     return texture
+
+
+def remade(current, size: tuple[int, int], make):
+    """`current` if it already has `size`; otherwise `make(size)`, with `current` released."""
+    if current is not None and current.size == size:
+        return current
+    new = make(size)
+    if current is not None:
+        current.release()
+    return new

@@ -19,7 +19,7 @@ import numpy as np
 from ...gl.readback import read_uint
 from ...params import Params
 from ...view import FrameView
-from ..targets import FrameTargets
+from ..targets import FrameTargets, remade
 from .clear import ClearPass
 from .project import ProjectPass
 from .resolve import ResolvePass
@@ -40,11 +40,8 @@ class SSPR:
         self.targets: SSPRTargets | None = None
 
     def run(self, frame: FrameTargets, view: FrameView, params: Params, timer) -> moderngl.Texture:
-        size = rt_size(frame.size, params.rt_scale)
-        if self.targets is None or self.targets.size != size:
-            if self.targets is not None:
-                self.targets.release()
-            self.targets = SSPRTargets(self.ctx, size)
+        self.targets = remade(self.targets, rt_size(frame.size, params.rt_scale),
+                              lambda size: SSPRTargets(self.ctx, size))
         with timer.measure("sspr_clear"):
             self.clear.run(self.targets)
         self.ctx.memory_barrier(moderngl.SHADER_IMAGE_ACCESS_BARRIER_BIT)
