@@ -10,7 +10,7 @@ from mirror_math import mirror, polygon_mask, project, rt_sources, smoothstep
 from sspr_gl.frame import Renderer
 from sspr_gl.passes.sspr import rt_size
 from sspr_gl.passes.sspr.targets import EMPTY_HASH
-from sspr_gl.scene import load_scene
+from sspr_gl.scene import Camera, load_scene
 
 # A unit box on the floor, seen from the front and above; its front face is the plane z = 0.5.
 # Fades and LR stretch are off so that only the mirror geometry decides where texels land.
@@ -70,6 +70,31 @@ def test_box_reflects_to_its_mirror_image_within_one_texel(ctx, write_scene, siz
     assert np.all(frame.reflection[~covered] == 0.0)
 
 
+# Views that stress the numbers: a depth range of 10^7 (24-bit depth, reconstruction from a
+# steep non-linear depth), a camera 8 cm above the plane (mirror images squeezed into a few rows),
+# a rolled camera (source rows no longer run along the plane), and a camera close to the box.
+HARD_VIEWS = {
+    "near 0.001 far 10000": {"position": (0.0, 1.6, 4.0), "target": (0.0, 0.3, 0.0), "near": 0.001, "far": 10000.0},
+    "grazing": {"position": (0.0, 0.08, 4.0), "target": (0.0, 0.3, 0.0)},
+    "rolled 20 degrees": {"position": (0.0, 1.6, 4.0), "target": (0.0, 0.3, 0.0), "up": (0.36, 1.0, 0.0)},
+    "close up": {"position": (0.0, 1.2, 1.2), "target": (0.0, 0.3, 0.0), "near": 0.01},
+}
+
+
+@pytest.mark.parametrize("rt_scale", [1, 2])
+@pytest.mark.parametrize("view", HARD_VIEWS)
+def test_box_mirror_image_holds_on_hard_views(ctx, write_scene, view, rt_scale):
+    scene = load_scene(write_scene(BOX_SCENE.format(extra="")))
+    frame = Renderer(ctx, scene).render((200, 150), scene.params.replace(rt_scale=rt_scale),
+                                        camera=Camera(**HARD_VIEWS[view]), dump=True)
+    covered = frame.buffers["hash"] != EMPTY_HASH
+    expected = mirrored_face_mask(frame)
+    assert expected.sum() > 50
+    one_texel = np.ones((3, 3), bool)
+    assert not (covered & ~ndimage.binary_dilation(expected, one_texel)).any()
+    assert not (ndimage.binary_erosion(expected, one_texel) & ~covered).any()
+
+
 def test_source_nearest_the_plane_wins(ctx, write_scene):
     """A tall wall behind the box: its sources above the box's silhouette mirror into the box's
     mirror image too, and the box, nearer the plane, must win there, as in a real mirror."""
@@ -96,15 +121,18 @@ def test_source_nearest_the_plane_wins(ctx, write_scene):
     assert np.all(color[:, 0] > 0.5) and np.all(color[:, 2] < 0.3), "the box (red) must win over the wall (blue)"
 
 
+STRETCHES = {"off": {"lr_stretch_intensity": 0.0}, "default": {},
+             "strongest": {"lr_stretch_threshold": 0.0, "lr_stretch_intensity": 8.0}}
+
+
 @pytest.mark.parametrize("scene_name", ["default", "hall"])
-@pytest.mark.parametrize("stretch", [False, True])
+@pytest.mark.parametrize("stretch", STRETCHES)
 def test_every_source_mirrors_back_to_where_it_was_written(ctx, renderers, scene_name, stretch):
-    """Decode each texel's source, redo the mirror projection in float64 from the dumped depth and
-    matrices, and find the texel within one texel of it: the 2x2 footprint's whole reach."""
+    """Decode each texel's source, redo the mirror projection (and the LR stretch) in float64 from
+    the dumped depth and matrices, and find the texel within one texel of it: the 2x2 footprint's
+    whole reach."""
     renderer = renderers(scene_name)
-    params = renderer.scene.params.replace(rt_scale=2)
-    if not stretch:
-        params = params.replace(lr_stretch_intensity=0.0)
+    params = renderer.scene.params.replace(rt_scale=2, **STRETCHES[stretch])
     frame = renderer.render((240, 160), params, dump=True)
     buffers = frame.buffers
     written = np.argwhere(buffers["hash"] != EMPTY_HASH)  # (row, column)
@@ -118,7 +146,7 @@ def test_every_source_mirrors_back_to_where_it_was_written(ctx, renderers, scene
 
     clip = np.concatenate([mirror(world, frame.view.plane_y), np.ones((len(world), 1))], axis=1) @ sources["view_proj"].T
     ndc = clip[:, :2] / clip[:, 3:]
-    if stretch:
+    if params.lr_stretch_intensity > 0:
         forward_y = -buffers["view"][2, 1]
         beyond = np.clip(np.abs(ndc[:, 0]) - params.lr_stretch_threshold, 0.0, 1.0)
         height = world[:, 1] - frame.view.plane_y
