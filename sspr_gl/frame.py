@@ -57,19 +57,19 @@ class Renderer:
         """Draw one frame at `size` (width, height) and read nothing back: for timing and for
         showing. The scene's own params and camera unless given; a `timer` (see timing.py) times
         each pass, and without one nothing waits on the GPU."""
-        view, _, _ = self._draw(size, params, camera, timer, dump=False)
+        view, _, _ = self._draw(size, params or self.scene.params, camera, timer, dump=False)
         return view
 
     def render(self, size: tuple[int, int], params: Params | None = None, camera: Camera | None = None,
                *, timer=None, dump: bool = False) -> Frame:
         """Draw one frame as `draw` does and read back the final image and the reflection, and
         with `dump` every buffer the passes read and wrote."""
+        params = params or self.scene.params
         view, reflection, buffers = self._draw(size, params, camera, timer, dump)
-        return Frame(view=view, params=params or self.scene.params, final=read_rgba(self.targets.color),
+        return Frame(view=view, params=params, final=read_rgba(self.targets.color),
                      reflection=read_rgba(reflection), buffers=buffers)
 
-    def _draw(self, size, params, camera, timer, dump):
-        params = params or self.scene.params
+    def _draw(self, size, params: Params, camera, timer, dump):
         timer = timer or NoTimer()
         view = FrameView.of(camera or self.scene.camera, size, self.scene.plane_height(params))
         targets = self.targets = remade(self.targets, size, lambda size: FrameTargets(self.ctx, size))

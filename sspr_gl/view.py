@@ -22,6 +22,12 @@ class FrameView:
         return cls(size, camera.view(), camera.projection(size[0] / size[1]), camera, plane_y)
 
     @property
+    def sees_mirror(self) -> bool:
+        """False for a camera at or under the plane: it sees the mirror from behind, so there is
+        nothing to reflect."""
+        return self.camera.position[1] > self.plane_y
+
+    @property
     def view_proj(self) -> np.ndarray:
         return self.proj @ self.view
 

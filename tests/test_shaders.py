@@ -15,7 +15,8 @@ DATA = Path(__file__).parent / "data"
 def test_include_expands_once_and_defines_follow_version():
     source, files = shaders.shader_source("sspr_project.comp", {"GROUP_SIZE": 8})
     lines = source.splitlines()
-    assert lines[0] == "#version 430" and lines[1] == "#define GROUP_SIZE 8"
+    version = (resources.glsl_dir() / "sspr_project.comp").read_text().splitlines()[0]
+    assert version.startswith("#version") and lines[0] == version and lines[1] == "#define GROUP_SIZE 8"
     assert files == ["sspr_project.comp", "sspr_hash.glsl", "screen.glsl"]
     assert source.count("uint encode_hash(") == 1
     assert "#include" not in source

@@ -37,10 +37,10 @@ class PlanarReflection:
     def run(self, frame: FrameTargets, view: FrameView, params: Params, timer) -> moderngl.Texture:
         self.targets = remade(self.targets, frame.size, lambda size: FrameTargets(self.ctx, size))
         with timer.measure("planar"):
-            if view.camera.position[1] > view.plane_y:
+            if view.sees_mirror:
                 self.scene_pass.draw(self.targets.framebuffer, view.view_proj @ mirror_matrix(view.plane_y),
                                      (0.0, 0.0, 0.0, 0.0), clip_plane=(0.0, 1.0, 0.0, -view.plane_y))
-            else:  # a camera at or under the plane sees the mirror from behind: nothing to reflect
+            else:
                 self.targets.framebuffer.use()
                 self.targets.framebuffer.clear(0.0, 0.0, 0.0, 0.0, depth=1.0)
         return self.targets.color

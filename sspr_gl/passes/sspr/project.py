@@ -20,8 +20,8 @@ class ProjectPass:
         self.shader = compute_shader(ctx, "sspr_project.comp")
 
     def run(self, frame: FrameTargets, targets: SSPRTargets, view: FrameView, params: Params):
-        if view.camera.position[1] <= view.plane_y:
-            return  # a camera at or under the plane sees the mirror from behind: nothing to reflect
+        if not view.sees_mirror:
+            return
         shader = self.shader
         shader["view_proj"].write(upload_matrix(view.view_proj))
         shader["inv_view_proj"].write(upload_matrix(view.inv_view_proj))
