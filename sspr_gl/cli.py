@@ -1,7 +1,8 @@
 """The `sspr` command.
 
-    sspr render [SCENE] --out DIR [--size WxH] [--camera-pos x,y,z] [--camera-target x,y,z]
-                [--camera-up x,y,z] [--fov DEG] [--set name=value]... [--dump] [--reference]
+    sspr render [SCENE] --out DIR [--size WxH] [--preset FILE] [--camera-pos x,y,z]
+                [--camera-target x,y,z] [--camera-up x,y,z] [--fov DEG] [--set name=value]...
+                [--dump] [--reference]
     sspr bench [--scenes SCENE...] [--sizes WxH...] [--quick] [--runs N] --out DIR
     sspr params
 
@@ -25,6 +26,7 @@ from .errors import UserError
 from .frame import Frame, Renderer
 from .gl.context import create_headless_context, renderer_info
 from .output import save_npz, unpremultiply, write_outputs, write_png
+from .preset import load_preset
 from .scene import load_scene
 from .timing import timer_for
 
@@ -83,6 +85,9 @@ def build_parser() -> argparse.ArgumentParser:
     render.add_argument("--out", required=True, type=Path, metavar="DIR", help="output directory")
     render.add_argument("--size", type=_size, default=(1280, 720), metavar="WxH",
                         help="image size in pixels (default 1280x720)")
+    render.add_argument("--preset", type=Path, metavar="FILE",
+                        help="apply a preset (a TOML of camera and parameters, as the viewer saves and "
+                             "`sspr tune` writes) over the scene; the flags below apply over both")
     render.add_argument("--camera-pos", type=_vec3, metavar="x,y,z", help="override the camera position")
     render.add_argument("--camera-target", type=_vec3, metavar="x,y,z", help="override the camera target")
     render.add_argument("--camera-up", type=_vec3, metavar="x,y,z", help="override the camera up vector")
@@ -118,6 +123,8 @@ def build_parser() -> argparse.ArgumentParser:
 
 def run_render(args) -> None:
     scene = load_scene(args.scene)
+    if args.preset:
+        scene = load_preset(args.preset, scene)
     camera_changes = {key: value for key, value in (
         ("position", args.camera_pos), ("target", args.camera_target),
         ("up", args.camera_up), ("fov_y", args.fov)) if value is not None}

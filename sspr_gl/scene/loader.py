@@ -51,14 +51,7 @@ def resolve_scene_path(name_or_path: str | None) -> Path:
 
 def load_scene(name_or_path: str | None = None) -> Scene:
     path = resolve_scene_path(name_or_path)
-    try:
-        data = tomllib.loads(path.read_text(encoding="utf-8"))
-    except tomllib.TOMLDecodeError as error:
-        raise UserError(f"{path}: not valid TOML: {error}") from None
-    except (OSError, UnicodeDecodeError) as error:
-        raise UserError(f"{path}: cannot read: {error}") from None
-
-    root = _Table(data, f"{path}")
+    root = read_toml(path)
     background = root.vector("background", 3, (0.05, 0.05, 0.07), low=0.0, high=1.0)
     camera_table = root.table("camera")
     light_table = root.table("light")
@@ -68,9 +61,9 @@ def load_scene(name_or_path: str | None = None) -> Scene:
     object_tables = root.take("objects", [])
     root.finish()
 
-    scene_params = _read_params(path, {params_module.RENDER: sspr_table, params_module.BUMP: floor_table,
-                                       params_module.REFLECTION: reflection_table})
-    camera = _read_camera(camera_table)
+    scene_params = params_module.Params(**read_params(path, {
+        params_module.RENDER: sspr_table, params_module.BUMP: floor_table, params_module.REFLECTION: reflection_table}))
+    camera = read_camera(camera_table)
     light = Light(
         direction=_unit(light_table, "direction"),
         color=light_table.vector("color", 3, (1.0, 1.0, 1.0), low=0.0, high=10.0),
@@ -89,7 +82,7 @@ def load_scene(name_or_path: str | None = None) -> Scene:
         raise UserError(f"{path}: objects: expected an array of tables ([[objects]])")
     objects = []
     for index, table in enumerate(object_tables):
-        obj = _read_object(_Table(table, f"{path}: objects[{index}]"), path.parent)
+        obj = _read_object(Table(table, f"{path}: objects[{index}]"), path.parent)
         if any(other.name == obj.name for other in objects):
             raise UserError(f"{path}: objects[{index}] name: {obj.name!r} is used twice")
         objects.append(obj)
@@ -100,8 +93,19 @@ def load_scene(name_or_path: str | None = None) -> Scene:
     return scene
 
 
-def _read_params(path: Path, tables: dict[str, _Table]) -> params_module.Params:
-    """The parameters in each group's table; [floor]'s other keys are left for the floor."""
+def read_toml(path: Path) -> Table:
+    try:
+        data = tomllib.loads(path.read_text(encoding="utf-8"))
+    except tomllib.TOMLDecodeError as error:
+        raise UserError(f"{path}: not valid TOML: {error}") from None
+    except (OSError, UnicodeDecodeError) as error:
+        raise UserError(f"{path}: cannot read: {error}") from None
+    return Table(data, f"{path}")
+
+
+def read_params(path: Path, tables: dict[str, Table]) -> dict:
+    """The parameters each group's table sets, checked; [floor]'s other keys are left for the floor.
+    Relative texture paths are anchored at the file's folder."""
     values = {}
     for spec in params_module.SPECS.values():
         table = tables[spec.group]
@@ -113,10 +117,10 @@ def _read_params(path: Path, tables: dict[str, _Table]) -> params_module.Params:
             values[spec.name] = value
     tables[params_module.RENDER].finish()
     tables[params_module.REFLECTION].finish()
-    return params_module.Params(**values)
+    return values
 
 
-def _read_camera(table: _Table) -> Camera:
+def read_camera(table: Table) -> Camera:
     camera = Camera(
         position=table.vector("position", 3),
         target=table.vector("target", 3),
@@ -129,7 +133,7 @@ def _read_camera(table: _Table) -> Camera:
     return camera
 
 
-def _unit(table: _Table, key: str) -> tuple[float, float, float]:
+def _unit(table: Table, key: str) -> tuple[float, float, float]:
     vector = np.array(table.vector(key, 3))
     length = np.linalg.norm(vector)
     if length == 0.0:
@@ -137,7 +141,7 @@ def _unit(table: _Table, key: str) -> tuple[float, float, float]:
     return tuple(vector / length)
 
 
-def _read_object(table: _Table, base_dir: Path) -> SceneObject:
+def _read_object(table: Table, base_dir: Path) -> SceneObject:
     name = table.string("name")
     table.where = f"{table.where} ({name!r})"
     if ("shape" in table.data) == ("mesh" in table.data):
@@ -171,7 +175,7 @@ def _read_object(table: _Table, base_dir: Path) -> SceneObject:
     return SceneObject(name=name, mesh=mesh.apply_transform(transform), color=color)
 
 
-def _load_mesh_file(table: _Table, base_dir: Path) -> trimesh.Trimesh:
+def _load_mesh_file(table: Table, base_dir: Path) -> trimesh.Trimesh:
     path = base_dir / table.string("mesh")
     if not path.is_file():
         raise UserError(f"{table.where} mesh: file not found: {path}")
@@ -184,7 +188,7 @@ def _load_mesh_file(table: _Table, base_dir: Path) -> trimesh.Trimesh:
     return mesh
 
 
-class _Table:
+class Table:
     """One TOML table being read. Each read takes its key out; `finish` rejects any key left over
     and lists the keys this table knows."""
 
@@ -203,8 +207,8 @@ class _Table:
             raise UserError(f"{self.where}: missing key {key!r}")
         return default
 
-    def table(self, key: str, default=MISSING) -> _Table:
-        return _Table(self.take(key, default), f"{self.where}: [{key}]")
+    def table(self, key: str, default=MISSING) -> Table:
+        return Table(self.take(key, default), f"{self.where}: [{key}]")
 
     def finish(self):
         if self.data:
