@@ -5,6 +5,11 @@ vec3 world_from_depth(mat4 inv_view_proj, vec2 uv, float depth) {
     return position.xyz / position.w;
 }
 
+// The depth buffer's clear value: nothing was drawn there.
+bool is_background(float depth) {
+    return depth >= 1.0;
+}
+
 // The full-size texel under an RT texel's centre: floor((rt_texel + 0.5) / rt_size * full_size),
 // in integers, because in floats rounding picks the neighbour whenever the centre falls on a
 // texel edge (it always does at RT scales 2 and 4).

@@ -1,7 +1,14 @@
-// The seed's projection hash: source y (12 bits) | source x (12 bits) | fade (8 bits).
-// Source texels are in OpenGL order (row 0 at the bottom), so for an upright camera the smallest
-// hash at a texel is the source nearest the plane: the one a mirror shows in front.
-const uint EMPTY_HASH = 0xFFFFFFFFu;  // the clear value; imageAtomicMin keeps anything below it
+// What the projection buffer holds, in each encoding (ENCODING_EXACT is 0 or 1).
+//
+// seed: layer 0 holds the seed's hash, source y (12 bits) | source x (12 bits) | fade (8 bits).
+//   Source rows count from the bottom (OpenGL order), so for an upright camera the smallest hash
+//   at a texel is the source nearest the plane: the one a mirror shows in front.
+// exact: layer 0 holds the height above the plane of the nearest source, as float bits (for
+//   non-negative floats the bit patterns sort as the numbers do, so a uint min is a float min),
+//   and layer 1 the source that has that height, x (16 bits) | y (16 bits) << 16. Along every
+//   reflected ray the height grows with distance, so the lowest source is the first one hit,
+//   whatever the camera's roll or pitch.
+const uint EMPTY_HASH = 0xFFFFFFFFu;  // the clear value; an atomic min keeps anything below it
 
 uint encode_hash(ivec2 source, float fade) {
     return (uint(source.y) << 20) | (uint(source.x) << 8) | uint(round(clamp(fade, 0.0, 1.0) * 255.0));
@@ -13,4 +20,12 @@ ivec2 hash_source(uint hash) {
 
 float hash_fade(uint hash) {
     return float(hash & 0xFFu) / 255.0;
+}
+
+uint encode_source(ivec2 source) {
+    return uint(source.x) | (uint(source.y) << 16);
+}
+
+ivec2 decode_source(uint record) {
+    return ivec2(record & 0xFFFFu, record >> 16);
 }

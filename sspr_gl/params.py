@@ -26,6 +26,8 @@ GROUPS = (REFLECTION, RENDER, BUMP)
 
 RT_SCALES = (1, 2, 4, 8)
 METHODS = ("sspr", "planar", "ssr")
+ENCODINGS = ("seed", "exact")
+PROJECTION_BUFFERS = ("image", "ssbo")
 
 
 @dataclass(frozen=True)
@@ -105,6 +107,18 @@ class Params:
         RENDER, "choice", 2,
         "RTScale: the reflection is computed at ceil(W/scale) x ceil(H/scale) (SSPR, and SSR "
         "too). Higher is faster and blurrier, and flickers more in motion.", choices=RT_SCALES)
+    encoding: str = _param(
+        RENDER, "choice", "seed",
+        "How Project picks the source nearest the plane where several land on one texel: seed (the "
+        "seed's hash, source y | x | fade in one atomic: the lowest screen row wins, right for an "
+        "upright camera, RT up to 4096) or exact (an atomic min of the height above the plane, "
+        "then a second pass records the source that has it: right for any camera roll and RT "
+        "size, one pass more).", choices=ENCODINGS)
+    projection_buffer: str = _param(
+        RENDER, "choice", "image",
+        "What holds the projection buffer: image (an r32ui image, imageAtomicMin) or ssbo (a "
+        "storage buffer, atomicMin: what Metal's RWBuffer path does). Same result, bit for bit.",
+        choices=PROJECTION_BUFFERS)
     noise_texture: str = _param(
         BUMP, "texture", "ripples",
         "SSPR_Bump distortion noise: the name of a texture in scenes/textures/ or an image path "

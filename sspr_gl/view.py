@@ -34,3 +34,20 @@ class FrameView:
     @property
     def inv_view_proj(self) -> np.ndarray:
         return np.linalg.inv(self.view_proj)
+
+    @property
+    def clip_from_camera(self) -> np.ndarray:
+        """proj @ view for camera-relative points (world minus the camera's position): its entries
+        stay small however far the world is from the origin, so float32 on the GPU keeps them."""
+        rotation = self.view.copy()
+        rotation[:3, 3] = 0.0
+        return self.proj @ rotation
+
+    @property
+    def camera_from_clip(self) -> np.ndarray:
+        return np.linalg.inv(self.clip_from_camera)
+
+    @property
+    def camera_height(self) -> float:
+        """The camera's height above the plane, in double precision."""
+        return float(self.camera.position[1]) - self.plane_y

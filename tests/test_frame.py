@@ -2,13 +2,15 @@
 
 import pytest
 
+from sspr_gl.params import SPECS
+
 
 @pytest.fixture
 def creations(ctx, monkeypatch):
     """Counts every GPU object made through the context."""
     made = []
     context_type = type(ctx)
-    for name in ("buffer", "texture", "depth_texture", "framebuffer", "renderbuffer", "program",
+    for name in ("buffer", "texture", "texture_array", "depth_texture", "framebuffer", "renderbuffer", "program",
                  "compute_shader", "vertex_array", "query", "sampler"):
         original = getattr(context_type, name)
 
@@ -29,10 +31,27 @@ def test_frames_make_no_gpu_objects(renderers, creations):
     assert creations == []
 
     renderer.draw((64, 48), params.replace(rt_scale=4))
-    assert sorted(creations) == ["texture", "texture"]  # the SSPR's projection and reflection
+    assert sorted(creations) == ["texture", "texture_array"]  # the SSPR's projection and reflection
     creations.clear()
     renderer.draw((80, 48), params.replace(rt_scale=4))
-    assert sorted(creations) == ["depth_texture", "framebuffer", "texture", "texture", "texture"]
+    assert sorted(creations) == ["depth_texture", "framebuffer", "texture", "texture", "texture_array"]
+
+
+@pytest.mark.parametrize("change, made", [
+    ({"encoding": "exact"}, ["compute_shader"] * 4 + ["texture", "texture_array"]),
+    ({"projection_buffer": "ssbo"}, ["buffer"] + ["compute_shader"] * 3 + ["texture"]),
+])
+def test_an_sspr_variant_compiles_and_allocates_once(renderers, creations, change, made):
+    """Its shaders once, its layout of the projection buffer (and only that) when it is chosen."""
+    renderer = renderers("hall")
+    params = renderer.scene.params.replace(method="sspr", **change)
+    renderer.draw((64, 48), params.replace(**{key: SPECS[key].default for key in change}))
+    creations.clear()
+    renderer.draw((64, 48), params)
+    assert sorted(creations) == made
+    creations.clear()
+    renderer.draw((64, 48), params.replace(fade_horizontal=0.0))
+    assert creations == []
 
 
 def test_each_method_allocates_once_on_first_use(renderers, creations):

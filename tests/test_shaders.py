@@ -17,15 +17,19 @@ def test_include_expands_once_and_defines_follow_version():
     lines = source.splitlines()
     version = (resources.glsl_dir() / "sspr_project.comp").read_text().splitlines()[0]
     assert version.startswith("#version") and lines[0] == version and lines[1] == "#define GROUP_SIZE 8"
-    assert files == ["sspr_project.comp", "sspr_hash.glsl", "screen.glsl"]
+    assert files == ["sspr_project.comp", "sspr_hash.glsl", "sspr_projection.glsl", "sspr_mirror.glsl",
+                     "screen.glsl", "sspr_fade.glsl"]
     assert source.count("uint encode_hash(") == 1
     assert "#include" not in source
 
 
-def test_every_shader_file_compiles(ctx):
+@pytest.mark.parametrize("exact", [0, 1])
+@pytest.mark.parametrize("ssbo", [0, 1])
+def test_every_shader_file_compiles(ctx, exact, ssbo):
     glsl = resources.glsl_dir()
+    variant = {"GROUP_SIZE": 8, "ENCODING_EXACT": exact, "PROJECTION_SSBO": ssbo}  # unused ones are harmless
     for path in sorted(glsl.glob("*.comp")):
-        shaders.compute_shader(ctx, path.name, {"GROUP_SIZE": 8}).release()
+        shaders.compute_shader(ctx, path.name, variant).release()
     for vertex in sorted(glsl.glob("*.vert")):
         shaders.program(ctx, vertex.name, vertex.with_suffix(".frag").name).release()
 

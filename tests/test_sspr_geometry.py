@@ -7,7 +7,9 @@ import pytest
 from scipy import ndimage
 
 from mirror_math import mirror, polygon_mask, project, rt_sources, smoothstep
+from sspr_gl.errors import UserError
 from sspr_gl.frame import Renderer
+from sspr_gl.params import ENCODINGS
 from sspr_gl.passes.sspr import rt_size
 from sspr_gl.passes.sspr.targets import EMPTY_HASH
 from sspr_gl.scene import Camera, load_scene
@@ -38,6 +40,11 @@ BOX_SCENE = """
 FRONT_FACE = np.array([[-0.5, 0.0, 0.5], [0.5, 0.0, 0.5], [0.5, 1.0, 0.5], [-0.5, 1.0, 0.5]])
 
 
+def written_mask(frame) -> np.ndarray:
+    """RT texels some source reached, in either encoding."""
+    return frame.buffers["source"][..., 0] >= 0
+
+
 def render(ctx, path, size, **changes):
     scene = load_scene(path)
     return Renderer(ctx, scene).render(size, scene.params.replace(**changes), dump=True)
@@ -51,12 +58,13 @@ def mirrored_face_mask(frame, face=FRONT_FACE) -> np.ndarray:
     return polygon_mask(uv * frame.reflection_size, frame.reflection_size)
 
 
+@pytest.mark.parametrize("encoding", ENCODINGS)
 @pytest.mark.parametrize("size", [(160, 120), (161, 97)])
 @pytest.mark.parametrize("rt_scale", [1, 2, 4, 8])
-def test_box_reflects_to_its_mirror_image_within_one_texel(ctx, write_scene, size, rt_scale):
-    frame = render(ctx, write_scene(BOX_SCENE.format(extra="")), size, rt_scale=rt_scale)
+def test_box_reflects_to_its_mirror_image_within_one_texel(ctx, write_scene, size, rt_scale, encoding):
+    frame = render(ctx, write_scene(BOX_SCENE.format(extra="")), size, rt_scale=rt_scale, encoding=encoding)
     assert frame.reflection_size == (-(-size[0] // rt_scale), -(-size[1] // rt_scale))
-    covered = frame.buffers["hash"] != EMPTY_HASH
+    covered = written_mask(frame)
     expected = mirrored_face_mask(frame)
     assert expected.sum() >= 2, "the mirror image must cover texels for the test to mean anything"
 
@@ -81,13 +89,14 @@ HARD_VIEWS = {
 }
 
 
+@pytest.mark.parametrize("encoding", ENCODINGS)
 @pytest.mark.parametrize("rt_scale", [1, 2])
 @pytest.mark.parametrize("view", HARD_VIEWS)
-def test_box_mirror_image_holds_on_hard_views(ctx, write_scene, view, rt_scale):
+def test_box_mirror_image_holds_on_hard_views(ctx, write_scene, view, rt_scale, encoding):
     scene = load_scene(write_scene(BOX_SCENE.format(extra="")))
-    frame = Renderer(ctx, scene).render((200, 150), scene.params.replace(rt_scale=rt_scale),
+    frame = Renderer(ctx, scene).render((200, 150), scene.params.replace(rt_scale=rt_scale, encoding=encoding),
                                         camera=Camera(**HARD_VIEWS[view]), dump=True)
-    covered = frame.buffers["hash"] != EMPTY_HASH
+    covered = written_mask(frame)
     expected = mirrored_face_mask(frame)
     assert expected.sum() > 50
     one_texel = np.ones((3, 3), bool)
@@ -125,17 +134,18 @@ STRETCHES = {"off": {"lr_stretch_intensity": 0.0}, "default": {},
              "strongest": {"lr_stretch_threshold": 0.0, "lr_stretch_intensity": 8.0}}
 
 
+@pytest.mark.parametrize("encoding", ENCODINGS)
 @pytest.mark.parametrize("scene_name", ["default", "hall"])
 @pytest.mark.parametrize("stretch", STRETCHES)
-def test_every_source_mirrors_back_to_where_it_was_written(ctx, renderers, scene_name, stretch):
+def test_every_source_mirrors_back_to_where_it_was_written(ctx, renderers, scene_name, stretch, encoding):
     """Decode each texel's source, redo the mirror projection (and the LR stretch) in float64 from
     the dumped depth and matrices, and find the texel within one texel of it: the 2x2 footprint's
     whole reach."""
     renderer = renderers(scene_name)
-    params = renderer.scene.params.replace(rt_scale=2, **STRETCHES[stretch])
+    params = renderer.scene.params.replace(rt_scale=2, encoding=encoding, **STRETCHES[stretch])
     frame = renderer.render((240, 160), params, dump=True)
     buffers = frame.buffers
-    written = np.argwhere(buffers["hash"] != EMPTY_HASH)  # (row, column)
+    written = np.argwhere(written_mask(frame))  # (row, column)
     assert len(written) > 100
 
     sources = rt_sources(buffers)
@@ -205,6 +215,13 @@ def test_camera_under_the_plane_sees_no_reflection(ctx, renderers):
 
 
 def test_rt_size_is_the_ceiling_of_size_over_scale():
-    assert rt_size((1280, 720), 2) == (640, 360)
-    assert rt_size((161, 97), 4) == (41, 25)
-    assert rt_size((1, 1), 8) == (1, 1)
+    assert rt_size((1280, 720), 2, "seed") == (640, 360)
+    assert rt_size((161, 97), 4, "seed") == (41, 25)
+    assert rt_size((1, 1), 8, "exact") == (1, 1)
+
+
+def test_the_seed_hash_refuses_what_it_cannot_address():
+    assert rt_size((8192, 64), 2, "seed") == (4096, 32)
+    with pytest.raises(UserError, match="addresses source texels only up to 4096 per side: use encoding=exact"):
+        rt_size((8194, 64), 2, "seed")
+    assert rt_size((8194, 64), 1, "exact") == (8194, 64)

@@ -14,8 +14,7 @@ from ..params import Params
 from ..view import FrameView
 from .compute import compute_shader, dispatch
 from .scene_pass import ScenePass
-from .sspr.targets import rt_size
-from .targets import FrameTargets, reflection_texture, remade
+from .targets import FrameTargets, reflection_texture, remade, scaled_size
 
 
 class ScreenSpaceRayMarch:
@@ -29,7 +28,7 @@ class ScreenSpaceRayMarch:
         self.reflection: moderngl.Texture | None = None
 
     def run(self, frame: FrameTargets, view: FrameView, params: Params, timer) -> moderngl.Texture:
-        size = rt_size(frame.size, params.rt_scale)
+        size = scaled_size(frame.size, params.rt_scale)
         self.reflection = remade(self.reflection, size, lambda size: reflection_texture(self.ctx, size))
         shader = self.shader
         shader["view"].write(upload_matrix(view.view))

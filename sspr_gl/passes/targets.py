@@ -1,6 +1,8 @@
 """The targets the passes share: the frame's full-size colour and depth, and the texture type
 every reflection method hands to the floor pass. Made once per size, never per frame."""
 
+import math
+
 import moderngl
 
 
@@ -36,11 +38,17 @@ def reflection_texture(ctx: moderngl.Context, size: tuple[int, int]) -> moderngl
     return texture
 
 
-def remade(current, size: tuple[int, int], make):
-    """`current` if it already has `size`; otherwise `make(size)`, with `current` released."""
-    if current is not None and current.size == size:
+def scaled_size(size: tuple[int, int], rt_scale: int) -> tuple[int, int]:
+    """The RT size of a method that works at 1/rt_scale of the frame: ceil(W/s) x ceil(H/s)."""
+    return math.ceil(size[0] / rt_scale), math.ceil(size[1] / rt_scale)
+
+
+def remade(current, wanted, make, made_for=lambda target: target.size):
+    """`current` if it was made for `wanted` (its size, unless `made_for` says what else to
+    compare); otherwise `make(wanted)`, with `current` released."""
+    if current is not None and made_for(current) == wanted:
         return current
-    new = make(size)
+    new = make(wanted)
     if current is not None:
         current.release()
     return new

@@ -1,58 +1,81 @@
-"""Screen Space Planar Reflection: Clear -> Project -> Resolve, at RT size ceil(W/s) x ceil(H/s).
+"""Screen Space Planar Reflection: Clear -> Project -> (Pick) -> Resolve, at RT size
+ceil(W/s) x ceil(H/s).
 
 Like every reflection method (see passes/__init__.py), it takes the frame's colour and depth and
-gives one texture: premultiplied RGBA in the main camera's screen space.
+gives one texture: premultiplied RGBA in the main camera's screen space. `encoding` picks what
+the projection buffer holds (glsl/sspr_hash.glsl; Pick runs for the exact encoding only) and
+`projection_buffer` where it lives (an image or a storage buffer, glsl/sspr_projection.glsl).
 
-Memory barriers follow from what each pass wrote and how the next one reads it:
-- Clear imageStores both images; Project's atomics must see projection's clear value and
-  Resolve's stores must land after reflection's: SHADER_IMAGE_ACCESS before Project.
-- Project's atomics -> Resolve's imageLoad of projection: SHADER_IMAGE_ACCESS.
-- Resolve's imageStore -> the floor pass samples reflection (TEXTURE_FETCH); a dump reads both
-  images back (TEXTURE_UPDATE).
-The scene pass draws colour and depth through a framebuffer before Project and Resolve sample
-them; GL orders framebuffer writes before later texture fetches, so that needs no barrier.
+Memory barriers follow from what each pass wrote and how the next one reads it. Every pass
+after Clear reads or min-combines the projection buffer that the pass before it wrote, through
+image or buffer loads and atomics, so each is preceded by the barrier for that storage:
+SHADER_IMAGE_ACCESS for the image, SHADER_STORAGE for the buffer; the reflection is an image in
+both, and Resolve's stores must land after Clear's, so SHADER_IMAGE_ACCESS is always set. After
+Resolve, the floor pass samples the reflection (TEXTURE_FETCH) and a dump reads both back
+(TEXTURE_UPDATE, BUFFER_UPDATE). The scene pass draws colour and depth through a framebuffer
+before Project and Resolve sample them; GL orders framebuffer writes before later texture
+fetches, so that needs no barrier.
 """
 
 import moderngl
 import numpy as np
 
-from ...gl.readback import read_uint
 from ...params import Params
 from ...view import FrameView
 from ..targets import FrameTargets, remade
 from .clear import ClearPass
-from .project import ProjectPass
+from .pick import PickPass
+from .project import ProjectPass, mirror_uniforms
 from .resolve import ResolvePass
-from .targets import SSPRTargets, decode_sources, rt_size
+from .targets import EMPTY_HASH, Layout, SSPRTargets, decode_exact_sources, decode_sources, rt_size
 
-__all__ = ["SSPR", "SSPRTargets", "decode_sources", "rt_size"]
+__all__ = ["SSPR", "SSPRTargets", "decode_exact_sources", "decode_sources", "rt_size"]
 
 
 class SSPR:
     name = "sspr"
-    bench_settings = ({"rt_scale": 1}, {"rt_scale": 2}, {"rt_scale": 4})
+    bench_settings = ({"rt_scale": 1}, {"rt_scale": 2}, {"rt_scale": 4},
+                      {"rt_scale": 1, "encoding": "exact"}, {"rt_scale": 2, "encoding": "exact"},
+                      {"rt_scale": 2, "projection_buffer": "ssbo"})
 
     def __init__(self, ctx: moderngl.Context, scene_pass):  # reads colour and depth only, not the scene
         self.ctx = ctx
         self.clear = ClearPass(ctx)
         self.project = ProjectPass(ctx)
+        self.pick = PickPass(ctx)
         self.resolve = ResolvePass(ctx)
         self.targets: SSPRTargets | None = None
 
     def run(self, frame: FrameTargets, view: FrameView, params: Params, timer) -> moderngl.Texture:
-        self.targets = remade(self.targets, rt_size(frame.size, params.rt_scale),
-                              lambda size: SSPRTargets(self.ctx, size))
+        layout = Layout(rt_size(frame.size, params.rt_scale, params.encoding),
+                        params.encoding, params.projection_buffer)
+        self.targets = remade(self.targets, layout, lambda layout: SSPRTargets(self.ctx, layout),
+                              made_for=lambda targets: targets.layout)
+        between_passes = moderngl.SHADER_IMAGE_ACCESS_BARRIER_BIT | (
+            moderngl.SHADER_STORAGE_BARRIER_BIT if layout.storage == "ssbo" else 0)
+
         with timer.measure("sspr_clear"):
             self.clear.run(self.targets)
-        self.ctx.memory_barrier(moderngl.SHADER_IMAGE_ACCESS_BARRIER_BIT)
-        with timer.measure("sspr_project"):
-            self.project.run(frame, self.targets, view, params)
-        self.ctx.memory_barrier(moderngl.SHADER_IMAGE_ACCESS_BARRIER_BIT)
+        if view.sees_mirror:
+            uniforms = mirror_uniforms(view, params)
+            self.ctx.memory_barrier(between_passes)
+            with timer.measure("sspr_project"):
+                self.project.run(frame, self.targets, uniforms)
+            if layout.encoding == "exact":
+                self.ctx.memory_barrier(between_passes)
+                with timer.measure("sspr_pick"):
+                    self.pick.run(frame, self.targets, uniforms)
+        self.ctx.memory_barrier(between_passes)
         with timer.measure("sspr_resolve"):
-            self.resolve.run(frame, self.targets)
-        self.ctx.memory_barrier(moderngl.TEXTURE_FETCH_BARRIER_BIT | moderngl.TEXTURE_UPDATE_BARRIER_BIT)
+            self.resolve.run(frame, self.targets, params)
+        self.ctx.memory_barrier(moderngl.TEXTURE_FETCH_BARRIER_BIT | moderngl.TEXTURE_UPDATE_BARRIER_BIT
+                                | moderngl.BUFFER_UPDATE_BARRIER_BIT)
         return self.targets.reflection
 
     def dump(self) -> dict[str, np.ndarray]:
-        hashes = read_uint(self.targets.projection)
-        return {"hash": hashes, "source": decode_sources(hashes)}
+        layers = self.targets.read_projection()
+        if self.targets.layout.encoding == "seed":
+            return {"hash": layers[0], "source": decode_sources(layers[0])}
+        heights = layers[0].view(np.float32).copy()
+        heights[layers[0] == EMPTY_HASH] = np.inf
+        return {"height": heights, "source": decode_exact_sources(layers[1])}

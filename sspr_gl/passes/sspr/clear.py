@@ -1,21 +1,23 @@
 """SSPR Clear (glsl/sspr_clear.comp).
 
 Reads: nothing.
-Writes: targets.projection <- the empty hash 0xFFFFFFFF (Project keeps the minimum);
-        targets.reflection <- (0, 0, 0, 0).
+Writes: every layer of targets.projection <- the empty value 0xFFFFFFFF (the passes after it
+        keep minimums); targets.reflection <- (0, 0, 0, 0).
 """
 
 import moderngl
 
-from ..compute import compute_shader, dispatch
+from ..compute import ShaderVariants, dispatch
 from .targets import SSPRTargets
 
 
 class ClearPass:
     def __init__(self, ctx: moderngl.Context):
-        self.shader = compute_shader(ctx, "sspr_clear.comp")
+        self.shaders = ShaderVariants(ctx, "sspr_clear.comp")
 
     def run(self, targets: SSPRTargets):
-        targets.projection.bind_to_image(0, read=False, write=True)
+        shader = self.shaders(targets.layout.defines())
+        shader["rt_size"].value = targets.size
+        targets.bind_projection()
         targets.reflection.bind_to_image(1, read=False, write=True)
-        dispatch(self.shader, targets.size)
+        dispatch(shader, targets.size)

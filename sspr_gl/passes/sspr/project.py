@@ -1,8 +1,8 @@
-"""SSPR Project, the seed's DrawProjectBuffer (glsl/sspr_project.comp).
+"""SSPR Project, the seed's DrawProjectBuffer (glsl/sspr_project.comp, glsl/sspr_mirror.glsl).
 
 Reads: the full-size scene depth; the view, the plane and the SSPRRender parameters.
-Writes: targets.projection, by imageAtomicMin of each source's hash into the 2x2 texels around
-        its mirror image.
+Writes: layer 0 of targets.projection, by atomic min of each source's key into the 2x2 texels
+        around its mirror image: the seed's hash, or (exact) its height above the plane.
 """
 
 import moderngl
@@ -10,27 +10,32 @@ import moderngl
 from ...gl.context import upload_matrix
 from ...params import Params
 from ...view import FrameView
-from ..compute import compute_shader, dispatch
+from ..compute import ShaderVariants, dispatch, set_uniforms
 from ..targets import FrameTargets
 from .targets import SSPRTargets
 
 
+def mirror_uniforms(view: FrameView, params: Params) -> dict:
+    """What glsl/sspr_mirror.glsl and glsl/sspr_fade.glsl read: Project and Pick set the same."""
+    return {
+        "clip_from_camera": upload_matrix(view.clip_from_camera),
+        "camera_from_clip": upload_matrix(view.camera_from_clip),
+        "camera_height": view.camera_height,
+        "camera_forward_y": view.camera.forward[1],
+        "lr_stretch_threshold": params.lr_stretch_threshold,
+        "lr_stretch_intensity": params.lr_stretch_intensity,
+        "fade_vertical": params.fade_vertical,
+        "fade_horizontal": params.fade_horizontal,
+    }
+
+
 class ProjectPass:
     def __init__(self, ctx: moderngl.Context):
-        self.shader = compute_shader(ctx, "sspr_project.comp")
+        self.shaders = ShaderVariants(ctx, "sspr_project.comp")
 
-    def run(self, frame: FrameTargets, targets: SSPRTargets, view: FrameView, params: Params):
-        if not view.sees_mirror:
-            return
-        shader = self.shader
-        shader["view_proj"].write(upload_matrix(view.view_proj))
-        shader["inv_view_proj"].write(upload_matrix(view.inv_view_proj))
-        shader["plane_y"].value = view.plane_y
-        shader["camera_forward_y"].value = view.camera.forward[1]
-        shader["lr_stretch_threshold"].value = params.lr_stretch_threshold
-        shader["lr_stretch_intensity"].value = params.lr_stretch_intensity
-        shader["fade_vertical"].value = params.fade_vertical
-        shader["fade_horizontal"].value = params.fade_horizontal
+    def run(self, frame: FrameTargets, targets: SSPRTargets, uniforms: dict):
+        shader = self.shaders(targets.layout.defines())
+        set_uniforms(shader, {"rt_size": targets.size, **uniforms})
         frame.depth.use(0)
-        targets.projection.bind_to_image(0, read=True, write=True)
+        targets.bind_projection()
         dispatch(shader, targets.size)

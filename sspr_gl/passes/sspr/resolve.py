@@ -1,23 +1,28 @@
 """SSPR Resolve, the seed's GetReflect (glsl/sspr_resolve.comp).
 
-Reads: targets.projection; the full-size scene colour.
+Reads: the winner layer of targets.projection (the hash, or the exact encoding's picked source);
+       the full-size scene colour; the fade widths (the exact encoding finds the fade here).
 Writes: targets.reflection, premultiplied RGBA: the winning source's colour times its fade, and
         alpha = fade. Texels no source reached keep Clear's (0, 0, 0, 0).
 """
 
 import moderngl
 
-from ..compute import compute_shader, dispatch
+from ...params import Params
+from ..compute import ShaderVariants, dispatch, set_uniforms
 from ..targets import FrameTargets
 from .targets import SSPRTargets
 
 
 class ResolvePass:
     def __init__(self, ctx: moderngl.Context):
-        self.shader = compute_shader(ctx, "sspr_resolve.comp")
+        self.shaders = ShaderVariants(ctx, "sspr_resolve.comp")
 
-    def run(self, frame: FrameTargets, targets: SSPRTargets):
+    def run(self, frame: FrameTargets, targets: SSPRTargets, params: Params):
+        shader = self.shaders(targets.layout.defines())
+        set_uniforms(shader, {"rt_size": targets.size, "fade_vertical": params.fade_vertical,
+                              "fade_horizontal": params.fade_horizontal})
         frame.color.use(0)
-        targets.projection.bind_to_image(0, read=True, write=False)
+        targets.bind_projection()
         targets.reflection.bind_to_image(1, read=False, write=True)
-        dispatch(self.shader, targets.size)
+        dispatch(shader, targets.size)

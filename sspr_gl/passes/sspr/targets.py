@@ -1,41 +1,107 @@
-"""The SSPR's own targets, at RT size: made once per size, never per frame."""
+"""The SSPR's own targets, at RT size, laid out for the encoding and the storage chosen: made
+once per layout, never per frame."""
 
-import math
+from __future__ import annotations
+
+from dataclasses import dataclass
 
 import moderngl
 import numpy as np
 
 from ...errors import UserError
-from ..targets import reflection_texture
+from ..targets import reflection_texture, scaled_size
 
-# The hash keeps 12 bits for each source coordinate (glsl/sspr_hash.glsl).
-MAX_RT_SIZE = 4096
 EMPTY_HASH = 0xFFFFFFFF
+# The largest RT side each encoding can address (glsl/sspr_hash.glsl): the seed's hash keeps 12
+# bits per source coordinate, the exact encoding's source record 16.
+MAX_RT_SIDE = {"seed": 4096, "exact": 65536}
 
 
-def rt_size(size: tuple[int, int], rt_scale: int) -> tuple[int, int]:
-    rt = (math.ceil(size[0] / rt_scale), math.ceil(size[1] / rt_scale))
-    if max(rt) > MAX_RT_SIZE:
-        raise UserError(f"the SSPR target would be {rt[0]}x{rt[1]}, but its hash holds texel "
-                        f"coordinates up to {MAX_RT_SIZE}: use a larger rt_scale or a smaller size")
+@dataclass(frozen=True)
+class Layout:
+    """What the projection buffer is for a frame: RT size (w, h), encoding and storage."""
+    size: tuple[int, int]
+    encoding: str  # params.ENCODINGS
+    storage: str   # params.PROJECTION_BUFFERS
+
+    @property
+    def layers(self) -> int:
+        return 2 if self.encoding == "exact" else 1
+
+    def defines(self) -> dict[str, int]:
+        return {"ENCODING_EXACT": int(self.encoding == "exact"),
+                "PROJECTION_SSBO": int(self.storage == "ssbo")}
+
+    @property
+    def variant(self) -> tuple[str, str]:
+        """What the shaders are compiled for (the size is a uniform)."""
+        return self.encoding, self.storage
+
+
+def rt_size(size: tuple[int, int], rt_scale: int, encoding: str) -> tuple[int, int]:
+    rt = scaled_size(size, rt_scale)
+    if max(rt) > MAX_RT_SIDE[encoding]:
+        raise UserError(f"the SSPR target would be {rt[0]}x{rt[1]}, but the {encoding} encoding "
+                        f"addresses source texels only up to {MAX_RT_SIDE[encoding]} per side: use "
+                        f"encoding=exact, a larger rt_scale or a smaller size")
     return rt
 
 
 def decode_sources(hashes: np.ndarray) -> np.ndarray:
-    """The source texel (x, y) of each hash, -1 where empty: numpy's twin of hash_source() in
-    glsl/sspr_hash.glsl, for the dump."""
+    """The source texel (x, y) of each seed hash, -1 where empty: numpy's twin of hash_source()
+    in glsl/sspr_hash.glsl, for the dump."""
     hashes = hashes.astype(np.uint32)
     source = np.stack([(hashes >> 8) & 0xFFF, hashes >> 20], axis=-1).astype(np.int32)
     source[hashes == EMPTY_HASH] = -1
     return source
 
 
+def decode_exact_sources(packed: np.ndarray) -> np.ndarray:
+    """The source texel (x, y) of each exact-encoding record, -1 where empty (decode_source())."""
+    packed = packed.astype(np.uint32)
+    source = np.stack([packed & 0xFFFF, packed >> 16], axis=-1).astype(np.int32)
+    source[packed == EMPTY_HASH] = -1
+    return source
+
+
 class SSPRTargets:
-    def __init__(self, ctx: moderngl.Context, size: tuple[int, int]):
-        self.size = size
-        self.projection = ctx.texture(size, 1, dtype="u4")  # r32ui
-        self.reflection = reflection_texture(ctx, size)
+    def __init__(self, ctx: moderngl.Context, layout: Layout):
+        self.layout = layout
+        self.size = layout.size
+        width, height = layout.size
+        _check_fits(ctx, layout)
+        if layout.storage == "ssbo":
+            self.projection = ctx.buffer(reserve=width * height * layout.layers * 4)
+        else:
+            self.projection = ctx.texture_array((width, height, layout.layers), 1, dtype="u4")  # r32ui
+        self.reflection = reflection_texture(ctx, layout.size)
+
+    def bind_projection(self):
+        """To binding 0, where glsl/sspr_projection.glsl looks for it."""
+        if self.layout.storage == "ssbo":
+            self.projection.bind_to_storage_buffer(0)
+        else:
+            self.projection.bind_to_image(0, read=True, write=True)
+
+    def read_projection(self) -> np.ndarray:
+        """uint32 (layers, h, w), row 0 at the bottom."""
+        width, height = self.layout.size
+        return np.frombuffer(self.projection.read(), np.uint32).reshape(self.layout.layers, height, width).copy()
 
     def release(self):
         self.projection.release()
         self.reflection.release()
+
+
+def _check_fits(ctx: moderngl.Context, layout: Layout) -> None:
+    width, height = layout.size
+    side = ctx.info["GL_MAX_TEXTURE_SIZE"]  # the reflection is a texture in both storages
+    if max(width, height) > side:
+        raise UserError(f"an SSPR target of {width}x{height} is larger than this GL's {side} "
+                        f"texels per side: use a larger rt_scale or a smaller size")
+    if layout.storage == "ssbo":
+        needed, limit = width * height * layout.layers * 4, ctx.info["GL_MAX_SHADER_STORAGE_BLOCK_SIZE"]
+        if needed > limit:
+            raise UserError(f"an SSPR target of {width}x{height} needs a storage buffer of {needed} "
+                            f"bytes; this GL allows {limit}: use projection_buffer=image or a "
+                            f"larger rt_scale")
