@@ -1,13 +1,13 @@
 // Screen <-> world for the main camera. uv in [0, 1] from the bottom left; depth as stored in the
-// depth buffer, [0, 1] with NDC z = 2 * depth - 1.
+// reversed-Z depth buffer (sspr_gl/gl/depth.py): NDC z itself, 1 at the near plane, 0 at the far.
 vec3 world_from_depth(mat4 inv_view_proj, vec2 uv, float depth) {
-    vec4 position = inv_view_proj * vec4(vec3(uv, depth) * 2.0 - 1.0, 1.0);
+    vec4 position = inv_view_proj * vec4(uv * 2.0 - 1.0, depth, 1.0);
     return position.xyz / position.w;
 }
 
-// The depth buffer's clear value: nothing was drawn there.
+// The depth buffer's clear value, the far plane: nothing was drawn there.
 bool is_background(float depth) {
-    return depth >= 1.0;
+    return depth <= 0.0;
 }
 
 // The full-size texel under an RT texel's centre: floor((rt_texel + 0.5) / rt_size * full_size),

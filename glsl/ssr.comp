@@ -28,8 +28,8 @@ const float BACKGROUND_DISTANCE = 1e30;
 
 // Distance in front of the camera (view-space -z) of a depth-buffer value.
 float view_distance(float depth) {
-    if (depth >= 1.0) return BACKGROUND_DISTANCE;
-    vec4 point = inv_proj * vec4(0.0, 0.0, depth * 2.0 - 1.0, 1.0);
+    if (is_background(depth)) return BACKGROUND_DISTANCE;
+    vec4 point = inv_proj * vec4(0.0, 0.0, depth, 1.0);
     return -point.z / point.w;
 }
 

@@ -13,6 +13,7 @@ from dataclasses import dataclass
 import moderngl
 import numpy as np
 
+from .gl.depth import use_reversed_z
 from .gl.readback import read_depth, read_rgba
 from .params import Params
 from .passes import REFLECTION_METHODS
@@ -41,6 +42,7 @@ class Frame:
 class Renderer:
     def __init__(self, ctx: moderngl.Context, scene: Scene):
         self.ctx = ctx
+        use_reversed_z(ctx)
         self.scene = scene
         self.scene_pass = ScenePass(ctx, scene)
         self.floor_pass = FloorPass(ctx, scene)

@@ -23,6 +23,7 @@ from skimage.metrics import structural_similarity
 
 from .frame import Frame, Renderer
 from .passes.planar import mirror_matrix
+from .gl.depth import BACKGROUND_DEPTH, NEAR_DEPTH
 from .scene import Floor
 
 # How far (relative to its distance from the eye) the point the main depth buffer holds may be
@@ -32,10 +33,11 @@ AVAILABLE_DEPTH_TOLERANCE = 0.02
 
 
 def world_from_depth(depth: np.ndarray, view_proj: np.ndarray) -> np.ndarray:
-    """World points (h, w, 3) at the pixel centres of a depth buffer drawn through `view_proj`."""
+    """World points (h, w, 3) at the pixel centres of a (reversed-Z) depth buffer drawn through
+    `view_proj`."""
     height, width = depth.shape
     x, y = np.meshgrid((np.arange(width) + 0.5) / width, (np.arange(height) + 0.5) / height)
-    ndc = np.stack([x * 2 - 1, y * 2 - 1, depth.astype(np.float64) * 2 - 1, np.ones_like(x)], axis=-1)
+    ndc = np.stack([x * 2 - 1, y * 2 - 1, depth.astype(np.float64), np.ones_like(x)], axis=-1)
     point = ndc @ np.linalg.inv(view_proj).T
     return point[..., :3] / point[..., 3:]
 
@@ -44,8 +46,8 @@ def pixel_rays(size: tuple[int, int], view_proj: np.ndarray) -> tuple[np.ndarray
     """World-space origin (on the near plane) and direction (to the far plane), (h, w, 3), of the
     ray through each pixel centre."""
     width, height = size
-    near = world_from_depth(np.zeros((height, width)), view_proj)
-    return near, world_from_depth(np.ones((height, width)), view_proj) - near
+    near = world_from_depth(np.full((height, width), NEAR_DEPTH), view_proj)
+    return near, world_from_depth(np.full((height, width), BACKGROUND_DEPTH), view_proj) - near
 
 
 def to_depth(points: np.ndarray, view_proj: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -54,7 +56,7 @@ def to_depth(points: np.ndarray, view_proj: np.ndarray) -> tuple[np.ndarray, np.
     w = clip[..., 3]
     safe_w = np.where(w > 0, w, 1.0)
     ndc = clip[..., :3] / safe_w[..., None]
-    return ndc[..., :2] * 0.5 + 0.5, ndc[..., 2] * 0.5 + 0.5, w
+    return ndc[..., :2] * 0.5 + 0.5, ndc[..., 2], w
 
 
 def floor_mask(depth: np.ndarray, view_proj: np.ndarray, floor: Floor) -> np.ndarray:
@@ -68,7 +70,7 @@ def floor_mask(depth: np.ndarray, view_proj: np.ndarray, floor: Floor) -> np.nda
     inside = ((t > 0) & (t <= 1) & (np.abs(hit[..., 0]) <= floor.extent[0] / 2)
               & (np.abs(hit[..., 2]) <= floor.extent[1] / 2))
     _, floor_depth, _ = to_depth(hit, view_proj)
-    return inside & (floor_depth <= depth)
+    return inside & (floor_depth >= depth)  # reversed-Z: nearer is larger
 
 
 def available_mask(main_depth: np.ndarray, mirror_depth: np.ndarray, view_proj: np.ndarray,
@@ -79,13 +81,13 @@ def available_mask(main_depth: np.ndarray, mirror_depth: np.ndarray, view_proj: 
     height, width = main_depth.shape
     points = world_from_depth(mirror_depth, mirror_view_proj)  # the real points the mirror shows
     uv, _, w = to_depth(points, view_proj)
-    on_screen = floor & (mirror_depth < 1.0) & (w > 0) & np.all((uv >= 0) & (uv < 1), axis=-1)
+    on_screen = floor & (mirror_depth > BACKGROUND_DEPTH) & (w > 0) & np.all((uv >= 0) & (uv < 1), axis=-1)
     column = np.clip((uv[..., 0] * width).astype(int), 0, width - 1)
     row = np.clip((uv[..., 1] * height).astype(int), 0, height - 1)
     seen = world_from_depth(main_depth, view_proj)[row, column]
     gap = np.linalg.norm(seen - points, axis=-1)
     distance = np.linalg.norm(points - np.asarray(eye), axis=-1)
-    return on_screen & (main_depth[row, column] < 1.0) & (gap <= AVAILABLE_DEPTH_TOLERANCE * distance)
+    return on_screen & (main_depth[row, column] > BACKGROUND_DEPTH) & (gap <= AVAILABLE_DEPTH_TOLERANCE * distance)
 
 
 def filled_mask(reflection: np.ndarray, size: tuple[int, int]) -> np.ndarray:

@@ -5,8 +5,9 @@ import numpy as np
 
 
 def world_from_depth(inv_view_proj: np.ndarray, uv: np.ndarray, depth: np.ndarray) -> np.ndarray:
-    """World points (..., 3) from screen uv (..., 2) in [0, 1] and depth-buffer values in [0, 1]."""
-    ndc = np.concatenate([uv * 2.0 - 1.0, depth[..., None] * 2.0 - 1.0, np.ones_like(depth)[..., None]], axis=-1)
+    """World points (..., 3) from screen uv (..., 2) in [0, 1] and reversed-Z depth-buffer values
+    (NDC z itself: 1 at the near plane, 0 at the far one)."""
+    ndc = np.concatenate([uv * 2.0 - 1.0, depth[..., None], np.ones_like(depth)[..., None]], axis=-1)
     world = ndc @ inv_view_proj.T
     return world[..., :3] / world[..., 3:]
 
@@ -35,7 +36,7 @@ def rt_sources(buffers: dict) -> dict:
     view_proj = buffers["proj"].astype(np.float64) @ buffers["view"].astype(np.float64)
     exact_uv = (texel + 0.5) / [full_w, full_h]
     world = world_from_depth(np.linalg.inv(view_proj), exact_uv, depth)
-    world[depth >= 1.0] = np.nan
+    world[depth <= 0.0] = np.nan
     return {"uv": uv, "world": world, "view_proj": view_proj}
 
 

@@ -50,9 +50,9 @@ def test_render_writes_images_record_and_dump(tmp_path):
     assert np.array_equal(dump["source"], decode_sources(dump["hash"]))
     assert np.allclose(dump["proj"] @ dump["view"], camera.projection(1.5) @ camera.view(), atol=1e-6)
     depth = dump["depth"]
-    assert depth.min() < 1.0 and depth.max() == 1.0  # objects and background
+    assert depth.max() > 0.0 and depth.min() == 0.0  # objects and background (reversed-Z)
     # Row 0 is the bottom of the image: the floor-level objects are low, the sky is at the top.
-    assert (depth[-1] == 1.0).all() and (depth[: 64 // 2] < 1.0).any()
+    assert (depth[-1] == 0.0).all() and (depth[: 64 // 2] > 0.0).any()
 
 
 def test_scene_file_params_and_set_flags_combine(tmp_path):

@@ -11,6 +11,7 @@ Writes: its own colour + depth at full size. The colour is the reflection: premu
 import moderngl
 import numpy as np
 
+from ..gl.depth import BACKGROUND_DEPTH
 from ..gl.readback import read_depth
 from ..params import Params
 from ..view import FrameView
@@ -42,7 +43,7 @@ class PlanarReflection:
                                      (0.0, 0.0, 0.0, 0.0), clip_plane=(0.0, 1.0, 0.0, -view.plane_y))
             else:
                 self.targets.framebuffer.use()
-                self.targets.framebuffer.clear(0.0, 0.0, 0.0, 0.0, depth=1.0)
+                self.targets.framebuffer.clear(0.0, 0.0, 0.0, 0.0, depth=BACKGROUND_DEPTH)
         return self.targets.color
 
     def dump(self) -> dict[str, np.ndarray]:

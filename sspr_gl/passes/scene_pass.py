@@ -1,7 +1,7 @@
 """Scene pass: rasterizes the objects (not the floor) into the full-size colour and depth.
 
 Reads: the scene's objects, uploaded once as one vertex buffer in world space.
-Writes: targets.color (RGBA8) and targets.depth (24-bit), cleared to the background first.
+Writes: targets.color (RGBA8) and targets.depth (reversed-Z float), cleared to the background first.
 The floor is left out on purpose: the SSPR passes must see what stands on it, not the floor
 itself, as in the seed, where the reflective surface is drawn after the reflection is made.
 The planar reference draws the same buffers again through `draw`, mirrored and clipped.
@@ -12,6 +12,7 @@ import numpy as np
 
 from ..gl import shaders
 from ..gl.context import upload_matrix
+from ..gl.depth import BACKGROUND_DEPTH
 from ..scene import Scene
 from ..view import FrameView
 from .targets import FrameTargets
@@ -63,7 +64,7 @@ class ScenePass:
         """Clear `framebuffer` to `clear_color` and draw the objects through `view_proj`, keeping
         only what lies on the positive side of `clip_plane` (a, b, c, d: ax + by + cz + d >= 0)."""
         framebuffer.use()
-        framebuffer.clear(*clear_color, depth=1.0)
+        framebuffer.clear(*clear_color, depth=BACKGROUND_DEPTH)
         if self.vertex_array is None:
             return
         self.ctx.enable_only(moderngl.DEPTH_TEST)

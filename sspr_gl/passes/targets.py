@@ -5,9 +5,11 @@ import math
 
 import moderngl
 
+from ..gl.depth import float_depth_texture
+
 
 class FrameTargets:
-    """Colour (RGBA8) and depth (24-bit, sampled as a plain float texture) at full size.
+    """Colour (RGBA8) and depth (32-bit float, reversed-Z: see gl/depth.py) at full size.
     The scene pass draws into them, the reflection methods read them, and the floor pass
     then draws the floor into the same framebuffer: the colour becomes the final image."""
 
@@ -16,9 +18,7 @@ class FrameTargets:
         self.color = ctx.texture(size, 4)
         self.color.filter = (moderngl.LINEAR, moderngl.LINEAR)
         self.color.repeat_x = self.color.repeat_y = False
-        self.depth = ctx.depth_texture(size)
-        self.depth.compare_func = ""  # sampled as plain depth values; with compare on, reads are undefined
-        self.depth.filter = (moderngl.NEAREST, moderngl.NEAREST)
+        self.depth = float_depth_texture(ctx, size)
         self.framebuffer = ctx.framebuffer(color_attachments=[self.color], depth_attachment=self.depth)
         # moderngl re-binds the current framebuffer after making one, so the current one must
         # never be a released one: bind this one now, and the targets it replaces can go.

@@ -1,8 +1,9 @@
 """The camera and the matrix convention of the whole project.
 
 Matrices are float64 numpy arrays for column vectors: clip = proj @ view @ [x, y, z, 1].
-pyrr builds them for row vectors (p @ M), so its results are transposed here, once; the GPU gets
-them through gl.context.upload_matrix. World space is y up.
+pyrr builds them for row vectors (p @ M), so its view matrix is transposed here, once; the GPU
+gets them through gl.context.upload_matrix. World space is y up. The projection is reversed-Z
+(see gl/depth.py), which pyrr does not build.
 """
 
 from dataclasses import dataclass
@@ -46,5 +47,13 @@ class Camera:
             dtype=np.float64).T
 
     def projection(self, aspect: float) -> np.ndarray:
-        return pyrr.matrix44.create_perspective_projection(
-            self.fov_y, aspect, self.near, self.far, dtype=np.float64).T
+        """Perspective for reversed-Z with a [0, 1] clip range (gl/depth.py): NDC z, which is the
+        stored depth, is 1 at the near plane and 0 at the far one."""
+        focal = 1.0 / np.tan(np.radians(self.fov_y) / 2.0)
+        near, far = self.near, self.far
+        return np.array([
+            [focal / aspect, 0.0, 0.0, 0.0],
+            [0.0, focal, 0.0, 0.0],
+            [0.0, 0.0, near / (far - near), near * far / (far - near)],
+            [0.0, 0.0, -1.0, 0.0],
+        ])
