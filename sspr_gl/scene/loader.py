@@ -51,7 +51,20 @@ def resolve_scene_path(name_or_path: str | None) -> Path:
 
 def load_scene(name_or_path: str | None = None) -> Scene:
     path = resolve_scene_path(name_or_path)
-    root = read_toml(path)
+    return _scene(read_toml(path), path)
+
+
+def load_scene_text(text: str, name: str) -> Scene:
+    """A scene from TOML text (what a file would hold); `name` stands for the file in messages,
+    and mesh paths are relative to the working directory."""
+    try:
+        data = tomllib.loads(text)
+    except tomllib.TOMLDecodeError as error:
+        raise UserError(f"{name}: not valid TOML: {error}") from None
+    return _scene(Table(data, name), Path(name))
+
+
+def _scene(root: Table, path: Path) -> Scene:
     background = root.vector("background", 3, (0.05, 0.05, 0.07), low=0.0, high=1.0)
     camera_table = root.table("camera")
     light_table = root.table("light")
@@ -94,6 +107,7 @@ def load_scene(name_or_path: str | None = None) -> Scene:
 
 
 def read_toml(path: Path) -> Table:
+    """A TOML file's top-level table."""
     try:
         data = tomllib.loads(path.read_text(encoding="utf-8"))
     except tomllib.TOMLDecodeError as error:

@@ -1,0 +1,191 @@
+"""`sspr hardcases`: the views and settings that stress SSPR's numbers, each measured in both
+encodings against the planar reference.
+
+Every case is a small scene (TOML text, as a user would write it), a camera and parameter
+changes. Most use the box-and-wall scene: a unit box in front of a tall wall, so that the wall's
+sources compete with the box's for the box's mirror image and a wrong pick shows as error. The
+tests (tests/test_hard_cases.py) assert a bound for each case; this module makes the table that
+the README links, from the same cases.
+"""
+
+from __future__ import annotations
+
+import datetime
+import json
+import math
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+from tqdm import tqdm
+
+from . import metrics
+from .frame import Renderer
+from .gl.context import renderer_info
+from .params import ENCODINGS
+from .scene import Camera
+from .scene.loader import load_scene_text
+
+BOX_AND_WALL = """
+background = [0.05, 0.05, 0.07]
+[camera]
+position = [0.0, 1.6, 4.0]
+target = [0.0, 0.3, 0.0]
+near = {near}
+far = {far}
+[light]
+direction = [-0.3, -1.0, -0.5]
+[floor]
+height = {y}
+extent = [40.0, 40.0]
+[[objects]]
+name = "box"
+shape = "box"
+size = [1.0, 1.0, 1.0]
+position = [0.0, {box_y}, 0.0]
+color = [0.9, 0.15, 0.1]
+[[objects]]
+name = "wall"
+shape = "box"
+size = [4.0, 3.0, 0.2]
+position = [0.0, {wall_y}, -1.5]
+color = [0.1, 0.2, 0.9]
+"""
+
+# A box 1000 units tall, 10^4 units away, seen with the near plane at 0.01.
+FAR_TOWER = """
+[camera]
+position = [0.0, 300.0, 0.0]
+target = [0.0, 400.0, -10000.0]
+near = 0.01
+far = 100000.0
+[light]
+direction = [-0.3, -1.0, -0.5]
+[floor]
+extent = [40000.0, 40000.0]
+[[objects]]
+name = "tower"
+shape = "box"
+size = [2000.0, 1000.0, 500.0]
+position = [0.0, 500.0, -10000.0]
+color = [0.85, 0.6, 0.2]
+"""
+
+
+def box_and_wall(y: float = 0.0, near: float = 0.1, far: float = 100.0, box_y: float = 0.5) -> str:
+    return BOX_AND_WALL.format(y=y, box_y=y + box_y, wall_y=y + 1.5, near=near, far=far)
+
+
+def rolled(degrees: float, position=(0.0, 1.6, 4.0), target=(0.0, 0.3, 0.0)) -> Camera:
+    """The camera turned about its view direction."""
+    forward = np.subtract(target, position)
+    forward /= np.linalg.norm(forward)
+    right = np.cross(forward, (0.0, 1.0, 0.0))
+    right /= np.linalg.norm(right)
+    up = np.cross(right, forward)
+    angle = math.radians(degrees)
+    return Camera(position=position, target=target, up=tuple(up * math.cos(angle) + right * math.sin(angle)))
+
+
+@dataclass(frozen=True)
+class Case:
+    name: str
+    scene: str                      # TOML text of the scene
+    camera: Camera | None = None    # None: the scene's own
+    params: dict = field(default_factory=dict)
+    size: tuple[int, int] = (320, 180)
+    empty: bool = False             # nothing may be reflected (a camera at or under the plane)
+    why: str = ""
+
+
+FAR = 1.0e5
+CASES = [
+    Case("upright (baseline)", box_and_wall(), why="the ordinary view every other case is compared with"),
+    Case("roll 30", box_and_wall(), rolled(30.0), why="source rows no longer run along the plane"),
+    Case("roll 90", box_and_wall(), rolled(90.0), why="the seed's row order runs across the plane"),
+    Case("roll 180", box_and_wall(), rolled(180.0), why="upside down: the seed's order is reversed"),
+    Case("straight down", box_and_wall(), Camera(position=(1.5, 6.0, 1.0), target=(1.5, 0.0, 1.0), up=(0.0, 0.0, -1.0)),
+         why="the mirror images lie under what casts them"),
+    Case("straight up", box_and_wall(), Camera(position=(0.0, 0.5, 2.0), target=(0.0, 6.0, 2.0), up=(0.0, 0.0, -1.0)),
+         why="no floor in view: every mirror image is behind the camera"),
+    Case("1e-3 above the plane", box_and_wall(), Camera(position=(0.0, 1.0e-3, 4.0), target=(0.0, 0.3, 0.0), near=1.0e-4),
+         why="mirror images squeezed into a few rows"),
+    Case("on the plane", box_and_wall(), Camera(position=(0.0, 0.0, 4.0), target=(0.0, 0.3, 0.0)), empty=True,
+         why="the mirror is seen edge-on: nothing to reflect"),
+    Case("under the plane", box_and_wall(), Camera(position=(0.0, -1.0, 4.0), target=(0.0, 0.3, 0.0)), empty=True,
+         why="the mirror is seen from behind"),
+    Case("grazing, pitch 1 degree", box_and_wall(),
+         Camera(position=(0.0, 0.3, 6.0), target=(0.0, 0.3 - 6.0 * math.tan(math.radians(1.0)), 0.0)),
+         why="the floor fills a thin band at the horizon"),
+    Case("far geometry, near 0.01", FAR_TOWER, why="10^4 units away: needs the reversed-Z float depth"),
+    Case("world far from the origin", box_and_wall(y=FAR), Camera(position=(0.0, FAR + 1.6, 4.0), target=(0.0, FAR + 0.3, 0.0)),
+         why="plane at y = 10^5: needs the camera-relative mirror math"),
+    Case("objects crossing the plane", box_and_wall(box_y=0.1),
+         why="the box's lower part is under the plane and must not be reflected"),
+    Case("RT 1x1", box_and_wall(), size=(8, 8), params={"rt_scale": 8}, why="one texel"),
+    Case("odd size, rt_scale 4", box_and_wall(), size=(333, 187), params={"rt_scale": 4}, why="ceil rounding"),
+    Case("rt_scale past the window", box_and_wall(), size=(6, 5), params={"rt_scale": 8},
+         why="the RT is smaller than one RT-scale block"),
+    Case("fade widths 0", box_and_wall(), params={"fade_vertical": 0.0, "fade_horizontal": 0.0}, why="hard edges"),
+    Case("LR stretch off", box_and_wall(), params={"lr_stretch_intensity": 0.0}, why="the stretch's low extreme"),
+    Case("LR stretch strongest", box_and_wall(), params={"lr_stretch_threshold": 0.0, "lr_stretch_intensity": 8.0},
+         why="the stretch's high extreme: it smears"),
+]
+
+
+def run_case(renderer: Renderer, case: Case, encoding: str) -> dict:
+    """One case in one encoding: the frame's metrics against the planar reference, and what a
+    user must never see (NaN or infinity in an image)."""
+    params = renderer.scene.params.replace(encoding=encoding, **case.params)
+    frame = renderer.render(case.size, params, case.camera, dump=True)
+    scores, _, reference = metrics.against_reference(renderer, frame)
+    finite = bool(np.isfinite(frame.final).all() and np.isfinite(frame.reflection).all())
+    return {"case": case.name, "encoding": encoding, "size": list(case.size),
+            "rt_size": list(frame.reflection_size), "finite": finite,
+            "reflected_texels": int((frame.reflection[..., 3] > 0).sum()),
+            "reference_texels": int((reference.reflection[..., 3] > 0).sum()), **scores}
+
+
+def renderer_for(ctx, case: Case) -> Renderer:
+    return Renderer(ctx, load_scene_text(case.scene, f"<hard case: {case.name}>"))
+
+
+def run(ctx) -> list[dict]:
+    results = []
+    for case in tqdm(CASES, desc="sspr hardcases", unit="case", leave=False, disable=None):
+        renderer = renderer_for(ctx, case)
+        results.extend(run_case(renderer, case, encoding) for encoding in ENCODINGS)
+    return results
+
+
+def _cell(value, digits=3) -> str:
+    return "–" if value is None else f"{value:.{digits}f}"
+
+
+def report_markdown(results: list[dict], renderer: dict, command: str) -> str:
+    why = {case.name: case.why for case in CASES}
+    lines = [
+        "# SSPR hard cases",
+        "",
+        f"Made by `{command}` on {datetime.date.today()}, {renderer['GL_RENDERER']}. Each case is rendered in "
+        "both encodings and measured against the planar reference (see the README's metrics): "
+        "coverage and holes are fractions of the *available* floor pixels (those a screen-space "
+        "method can get right), RMSE is over the available pixels of the final image, FLIP over "
+        "the whole image. Cases that must reflect nothing show the number of reflected texels.",
+        "",
+        "| case | encoding | coverage | holes | RMSE available | FLIP | reflected texels | why it is hard |",
+        "|---|---|---|---|---|---|---|---|",
+    ]
+    for result in results:
+        lines.append(f"| {result['case']} | {result['encoding']} | {_cell(result['coverage'])} | "
+                     f"{_cell(result['holes'])} | {_cell(result['rmse_available'], 4)} | "
+                     f"{_cell(result['flip'], 4)} | {result['reflected_texels']} | {why[result['case']]} |")
+    return "\n".join(lines) + "\n"
+
+
+def outputs(results: list[dict], renderer: dict, command: str) -> dict:
+    record = {"command": command, "renderer": renderer, "results": results}
+    return {
+        "report.md": lambda path: path.write_text(report_markdown(results, renderer, command)),
+        "results.json": lambda path: path.write_text(json.dumps(record, indent=2) + "\n"),
+    }
