@@ -1,11 +1,12 @@
 #!/usr/bin/env bash
-# Set up sspr-gl on Debian or Ubuntu: Mesa's headless GL drivers (EGL, llvmpipe when there is no
-# GPU), a virtual environment in .venv, and sspr-gl installed into it with its test extras.
+# Set up sspr-gl on Debian or Ubuntu: Mesa's headless GL drivers (EGL, and OSMesa for
+# --gl-backend osmesa; llvmpipe when there is no GPU), a virtual environment in .venv, and sspr-gl
+# installed into it with its test extras.
 # Safe to run again: it installs only what is missing.
 set -euo pipefail
 cd "$(dirname "$0")"
 
-packages=(libegl1 libegl-mesa0 libgl1-mesa-dri)
+packages=(libegl1 libegl-mesa0 libgl1-mesa-dri libosmesa6)
 if ! python3 -c 'import ensurepip, venv' 2>/dev/null; then
     packages+=(python3-venv)
 fi

@@ -2,8 +2,9 @@
 
     sspr render [SCENE] --out DIR [--size WxH] [--preset FILE] [--camera-pos x,y,z]
                 [--camera-target x,y,z] [--camera-up x,y,z] [--fov DEG] [--set name=value]...
-                [--dump] [--reference]
-    sspr bench [--scenes SCENE...] [--sizes WxH...] [--quick] [--runs N] --out DIR
+                [--dump] [--reference] [--gl-backend egl|osmesa]
+    sspr bench [--scenes SCENE...] [--sizes WxH...] [--quick] [--runs N] [--gl-backend egl|osmesa]
+               --out DIR
     sspr params
 
 Bad input of any kind (flags, scene files, parameters, a missing GL driver) ends with one line
@@ -24,7 +25,7 @@ from . import bench, metrics
 from . import params as params_module
 from .errors import UserError
 from .frame import Frame, Renderer
-from .gl.context import create_headless_context, renderer_info
+from .gl.context import BACKEND_VARIABLE, BACKENDS, create_headless_context, renderer_info
 from .output import save_npz, unpremultiply, write_outputs, write_png
 from .preset import load_preset
 from .scene import load_scene
@@ -73,12 +74,18 @@ def _fov(text: str) -> float:
     return value
 
 
+def _add_gl_backend(command: argparse.ArgumentParser) -> None:
+    command.add_argument("--gl-backend", choices=BACKENDS, metavar="|".join(BACKENDS),
+                         help=f"how the OpenGL context is made (default: ${BACKEND_VARIABLE}, else "
+                              f"{BACKENDS[0]}); osmesa is for machines where EGL does not work")
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="sspr", description="Screen Space Planar Reflections (OpenGL 4.3 compute).")
     commands = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
 
     render = commands.add_parser("render", help="render a scene headless to PNG + JSON",
-                                 description="Render one frame of a scene headless (EGL).")
+                                 description="Render one frame of a scene headless (EGL or OSMesa).")
     render.add_argument("scene", nargs="?", metavar="SCENE",
                         help="a shipped scene's name (default, hall, dense) or a path to a .toml file; "
                              "default: default")
@@ -98,6 +105,7 @@ def build_parser() -> argparse.ArgumentParser:
     render.add_argument("--reference", action="store_true",
                         help="also render the planar reference: writes reference.png, error.png (FLIP "
                              "heat map) and the error metrics in render.json")
+    _add_gl_backend(render)
     render.set_defaults(run=run_render)
 
     bench = commands.add_parser("bench", help="speed against error, and how the cost scales",
@@ -113,6 +121,7 @@ def build_parser() -> argparse.ArgumentParser:
     bench.add_argument("--runs", type=_positive_int, metavar="N",
                        help="timed frames per configuration (default 15; with --quick 3)")
     bench.add_argument("--out", required=True, type=Path, metavar="DIR", help="output directory")
+    _add_gl_backend(bench)
     bench.set_defaults(run=run_bench)
 
     listing = commands.add_parser("params", help="list the parameters, their defaults and ranges",
@@ -134,7 +143,7 @@ def run_render(args) -> None:
     scene.plane_height(params)  # bad input fails here, before any GL work
     params.noise_texture_path()
 
-    ctx = create_headless_context()
+    ctx = create_headless_context(args.gl_backend)
     try:
         renderer = Renderer(ctx, scene)
         renderer.draw(args.size, params)  # warm-up: shader compiles and first uploads
@@ -164,7 +173,7 @@ def run_bench(args) -> None:
     plan = bench.Plan.make(args.scenes, args.sizes, args.quick, args.runs)
     for name in plan.scenes:
         load_scene(name)  # an unknown or broken scene fails now, not an hour in
-    ctx = create_headless_context()
+    ctx = create_headless_context(args.gl_backend)
     try:
         data = bench.run(ctx, plan)
     finally:

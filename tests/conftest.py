@@ -1,5 +1,7 @@
-"""One GL context for the whole session (as moderngl's own tests do), GL errors checked around
-every test that uses it, and numpy set to raise on any floating-point error."""
+"""One GL context for the whole session (as moderngl's own tests do), made through the backend
+SSPR_GL_BACKEND names (egl by default: `SSPR_GL_BACKEND=osmesa pytest` runs the suite on OSMesa),
+current and free of GL errors around every test that uses it; numpy set to raise on any
+floating-point error."""
 
 import textwrap
 
@@ -27,6 +29,9 @@ def gl_clean(request):
         yield
         return
     context = request.getfixturevalue("ctx")
+    # Current again: an in-process `sspr render` makes a context of its own, and releasing it
+    # leaves none current (OSMesa) or the released one (EGL).
+    context.__enter__()
     assert context.error == "GL_NO_ERROR"
     yield
     assert context.error == "GL_NO_ERROR"

@@ -155,7 +155,8 @@ def test_missing_gl_driver_is_one_message_with_the_install_hint(tmp_path, monkey
     def no_driver(**kwargs):
         raise Exception("libEGL.so: cannot open shared object file")
     monkeypatch.setattr("moderngl.create_standalone_context", no_driver)
-    code, stderr = run_in_process(["render", "--out", str(tmp_path / "out"), "--size", "32x24"])
+    code, stderr = run_in_process(["render", "--out", str(tmp_path / "out"), "--size", "32x24",
+                                   "--gl-backend", "egl"])
     assert code == 2
     assert "libegl1 libegl-mesa0 libgl1-mesa-dri" in stderr and stderr.count("\n") == 1
     assert not (tmp_path / "out").exists()
