@@ -14,6 +14,7 @@ from test_cli import run_in_process, run_sspr
 
 import sspr_gl.gl.context
 import sspr_gl.gl.osmesa
+from sspr_gl import cli
 from sspr_gl.gl.context import BACKEND_VARIABLE, BACKENDS
 
 
@@ -60,6 +61,13 @@ def test_osmesa_renders_the_same_image_as_egl(renders):
     assert osmesa_image.shape == egl_image.shape == (72, 128, 4)
     assert len(np.unique(egl_image.reshape(-1, 4), axis=0)) > 100  # a real frame, not a blank one
     assert np.array_equal(osmesa_image, egl_image)
+
+
+@pytest.mark.parametrize("command", [["render"], ["bench"]])
+def test_render_and_bench_take_the_backend_flag(command):
+    args = cli.build_parser().parse_args([*command, "--out", "out", "--gl-backend", "osmesa"])
+    assert args.gl_backend == "osmesa"
+    assert cli.build_parser().parse_args([*command, "--out", "out"]).gl_backend is None  # None: the variable
 
 
 def render_in_process(tmp_path, *flags):
