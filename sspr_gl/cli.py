@@ -5,6 +5,7 @@
                 [--dump] [--reference] [--gl-backend egl|osmesa]
     sspr bench [--scenes SCENE...] [--sizes WxH...] [--quick] [--runs N] [--gl-backend egl|osmesa]
                --out DIR
+    sspr hardcases --out DIR [--gl-backend egl|osmesa]
     sspr params
 
 Bad input of any kind (flags, scene files, parameters, a missing GL driver) ends with one line
@@ -21,7 +22,7 @@ import shlex
 import sys
 from pathlib import Path
 
-from . import bench, metrics
+from . import bench, hardcases, metrics
 from . import params as params_module
 from .errors import UserError
 from .frame import Frame, Renderer
@@ -124,6 +125,14 @@ def build_parser() -> argparse.ArgumentParser:
     _add_gl_backend(bench)
     bench.set_defaults(run=run_bench)
 
+    hard = commands.add_parser("hardcases", help="the views and settings that stress SSPR, in both encodings",
+                               description="Render every hard case (sspr_gl/hardcases.py) in each "
+                                           "encoding, measure it against the planar reference and "
+                                           "write report.md and results.json.")
+    hard.add_argument("--out", required=True, type=Path, metavar="DIR", help="output directory")
+    _add_gl_backend(hard)
+    hard.set_defaults(run=run_hardcases)
+
     listing = commands.add_parser("params", help="list the parameters, their defaults and ranges",
                                   description="Print the parameter table (Markdown).")
     listing.set_defaults(run=lambda args: print(params_module.markdown_table()))
@@ -180,6 +189,17 @@ def run_bench(args) -> None:
         ctx.release()
     write_outputs(args.out, bench.outputs(data, args.command_line))
     print(f"wrote report.md, results.json, speed_vs_error.png, scaling.png to {args.out}")
+
+
+def run_hardcases(args) -> None:
+    ctx = create_headless_context(args.gl_backend)
+    try:
+        results = hardcases.run(ctx)
+        info = renderer_info(ctx)
+    finally:
+        ctx.release()
+    write_outputs(args.out, hardcases.outputs(results, info, args.command_line))
+    print(f"wrote report.md, results.json to {args.out}")
 
 
 def render_record(scene, frame: Frame, ctx, timer) -> dict:

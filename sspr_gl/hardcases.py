@@ -21,7 +21,7 @@ from tqdm import tqdm
 
 from . import metrics
 from .frame import Renderer
-from .gl.context import renderer_info
+from .errors import UserError
 from .params import ENCODINGS
 from .scene import Camera
 from .scene.loader import load_scene_text
@@ -126,6 +126,8 @@ CASES = [
     Case("odd size, rt_scale 4", box_and_wall(), size=(333, 187), params={"rt_scale": 4}, why="ceil rounding"),
     Case("rt_scale past the window", box_and_wall(), size=(6, 5), params={"rt_scale": 8},
          why="the RT is smaller than one RT-scale block"),
+    Case("RT wider than 4096", box_and_wall(), size=(8200, 24), params={"rt_scale": 1},
+         why="past the seed hash's 12 bits: the seed encoding refuses it"),
     Case("fade widths 0", box_and_wall(), params={"fade_vertical": 0.0, "fade_horizontal": 0.0}, why="hard edges"),
     Case("LR stretch off", box_and_wall(), params={"lr_stretch_intensity": 0.0}, why="the stretch's low extreme"),
     Case("LR stretch strongest", box_and_wall(), params={"lr_stretch_threshold": 0.0, "lr_stretch_intensity": 8.0},
@@ -137,7 +139,10 @@ def run_case(renderer: Renderer, case: Case, encoding: str) -> dict:
     """One case in one encoding: the frame's metrics against the planar reference, and what a
     user must never see (NaN or infinity in an image)."""
     params = renderer.scene.params.replace(encoding=encoding, **case.params)
-    frame = renderer.render(case.size, params, case.camera, dump=True)
+    try:
+        frame = renderer.render(case.size, params, case.camera, dump=True)
+    except UserError as refusal:  # the seed's hash cannot address the RT: it says so
+        return {"case": case.name, "encoding": encoding, "size": list(case.size), "refused": str(refusal)}
     scores, _, reference = metrics.against_reference(renderer, frame)
     finite = bool(np.isfinite(frame.final).all() and np.isfinite(frame.reflection).all())
     return {"case": case.name, "encoding": encoding, "size": list(case.size),
@@ -177,6 +182,10 @@ def report_markdown(results: list[dict], renderer: dict, command: str) -> str:
         "|---|---|---|---|---|---|---|---|",
     ]
     for result in results:
+        if "refused" in result:
+            lines.append(f"| {result['case']} | {result['encoding']} | refused: {result['refused']} "
+                         f"| | | | | {why[result['case']]} |")
+            continue
         lines.append(f"| {result['case']} | {result['encoding']} | {_cell(result['coverage'])} | "
                      f"{_cell(result['holes'])} | {_cell(result['rmse_available'], 4)} | "
                      f"{_cell(result['flip'], 4)} | {result['reflected_texels']} | {why[result['case']]} |")

@@ -39,7 +39,7 @@ def gl_clean(request):
 
 @pytest.fixture(autouse=True)
 def numpy_raises():
-    with np.errstate(all="raise"):
+    with np.errstate(all="raise", under="ignore"):  # underflow to 0 is exact enough; NaN and inf are not
         yield
 
 

@@ -225,3 +225,37 @@ def test_the_seed_hash_refuses_what_it_cannot_address():
     with pytest.raises(UserError, match="addresses source texels only up to 4096 per side: use encoding=exact"):
         rt_size((8194, 64), 2, "seed")
     assert rt_size((8194, 64), 1, "exact") == (8194, 64)
+
+
+@pytest.mark.parametrize("encoding", ENCODINGS)
+@pytest.mark.parametrize("scene_name, rt_scale", [("default", 1), ("hall", 2), ("dense", 4)])
+def test_the_storage_buffer_path_matches_the_image_path_bit_for_bit(renderers, scene_name, rt_scale, encoding):
+    renderer = renderers(scene_name)
+    params = renderer.scene.params.replace(rt_scale=rt_scale, encoding=encoding, lr_stretch_intensity=2.0)
+    image = renderer.render((200, 120), params.replace(projection_buffer="image"), dump=True)
+    ssbo = renderer.render((200, 120), params.replace(projection_buffer="ssbo"), dump=True)
+    assert (image.buffers["source"] >= 0).sum() > 100
+    for key in image.buffers:
+        assert np.array_equal(image.buffers[key], ssbo.buffers[key]), key
+    assert np.array_equal(image.final, ssbo.final)
+
+
+def test_a_rolled_camera_keeps_the_box_in_front_with_the_exact_encoding(ctx, write_scene):
+    """Upside down, the seed's row order puts the wall's sources first; the exact pick does not."""
+    wall = """
+    [[objects]]
+    name = "wall"
+    shape = "box"
+    size = [4.0, 3.0, 0.2]
+    position = [0.0, 1.5, -1.5]
+    color = [0.1, 0.1, 0.9]
+    """
+    scene = load_scene(write_scene(BOX_SCENE.format(extra=wall)))
+    renderer = Renderer(ctx, scene)
+    upside_down = Camera(position=(0.0, 1.6, 4.0), target=(0.0, 0.3, 0.0), up=(0.0, -1.0, 0.0))
+    for encoding, box_wins in (("exact", True), ("seed", False)):
+        frame = renderer.render((200, 150), scene.params.replace(rt_scale=1, encoding=encoding),
+                                camera=upside_down, dump=True)
+        box_image = ndimage.binary_erosion(mirrored_face_mask(frame), np.ones((3, 3), bool))
+        red = frame.reflection[box_image][:, 0] > 0.5
+        assert red.all() if box_wins else red.mean() < 0.5, encoding
