@@ -110,7 +110,7 @@ class Params:
     encoding: str = _param(
         RENDER, "choice", "seed",
         "How Project picks the source nearest the plane where several land on one texel: seed (the "
-        "seed's hash, source y | x | fade in one atomic: the lowest screen row wins, right for an "
+        "seed's hash, source y, x and fade in one atomic: the lowest screen row wins, right for an "
         "upright camera, RT up to 4096) or exact (an atomic min of the height above the plane, "
         "then a second pass records the source that has it: right for any camera roll and RT "
         "size, one pass more).", choices=ENCODINGS)

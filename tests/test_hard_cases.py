@@ -14,7 +14,6 @@ from sspr_gl import hardcases
 from sspr_gl.frame import Renderer
 from sspr_gl.metrics import world_from_depth
 from sspr_gl.params import ENCODINGS, SPECS
-from sspr_gl.scene import Camera
 from sspr_gl.scene.loader import load_scene_text
 
 CASES = {case.name: case for case in hardcases.CASES}
