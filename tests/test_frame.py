@@ -2,7 +2,9 @@
 
 import pytest
 
+from sspr_gl.frame import Renderer
 from sspr_gl.params import SPECS
+from sspr_gl.scene import load_scene
 
 
 @pytest.fixture
@@ -41,9 +43,9 @@ def test_frames_make_no_gpu_objects(renderers, creations):
     ({"encoding": "exact"}, ["compute_shader"] * 4 + ["texture", "texture_array"]),
     ({"projection_buffer": "ssbo"}, ["buffer"] + ["compute_shader"] * 3 + ["texture"]),
 ])
-def test_an_sspr_variant_compiles_and_allocates_once(renderers, creations, change, made):
+def test_an_sspr_variant_compiles_and_allocates_once(ctx, creations, change, made):
     """Its shaders once, its layout of the projection buffer (and only that) when it is chosen."""
-    renderer = renderers("hall")
+    renderer = Renderer(ctx, load_scene("hall"))  # its own: no other test has compiled its variants
     params = renderer.scene.params.replace(method="sspr", **change)
     renderer.draw((64, 48), params.replace(**{key: SPECS[key].default for key in change}))
     creations.clear()

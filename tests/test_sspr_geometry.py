@@ -37,6 +37,15 @@ BOX_SCENE = """
     color = [0.9, 0.1, 0.1]
     {extra}
 """
+# A tall wall behind the box: its sources compete with the box's for the box's mirror image.
+WALL = """
+    [[objects]]
+    name = "wall"
+    shape = "box"
+    size = [4.0, 3.0, 0.2]
+    position = [0.0, 1.5, -1.5]
+    color = [0.1, 0.1, 0.9]
+"""
 FRONT_FACE = np.array([[-0.5, 0.0, 0.5], [0.5, 0.0, 0.5], [0.5, 1.0, 0.5], [-0.5, 1.0, 0.5]])
 
 
@@ -107,15 +116,7 @@ def test_box_mirror_image_holds_on_hard_views(ctx, write_scene, view, rt_scale, 
 def test_source_nearest_the_plane_wins(ctx, write_scene):
     """A tall wall behind the box: its sources above the box's silhouette mirror into the box's
     mirror image too, and the box, nearer the plane, must win there, as in a real mirror."""
-    wall = """
-    [[objects]]
-    name = "wall"
-    shape = "box"
-    size = [4.0, 3.0, 0.2]
-    position = [0.0, 1.5, -1.5]
-    color = [0.1, 0.1, 0.9]
-    """
-    frame = render(ctx, write_scene(BOX_SCENE.format(extra=wall)), (200, 150), rt_scale=1)
+    frame = render(ctx, write_scene(BOX_SCENE.format(extra=WALL)), (200, 150), rt_scale=1)
     box_image = ndimage.binary_erosion(mirrored_face_mask(frame), np.ones((3, 3), bool))
 
     sources = rt_sources(frame.buffers)
@@ -242,15 +243,7 @@ def test_the_storage_buffer_path_matches_the_image_path_bit_for_bit(renderers, s
 
 def test_a_rolled_camera_keeps_the_box_in_front_with_the_exact_encoding(ctx, write_scene):
     """Upside down, the seed's row order puts the wall's sources first; the exact pick does not."""
-    wall = """
-    [[objects]]
-    name = "wall"
-    shape = "box"
-    size = [4.0, 3.0, 0.2]
-    position = [0.0, 1.5, -1.5]
-    color = [0.1, 0.1, 0.9]
-    """
-    scene = load_scene(write_scene(BOX_SCENE.format(extra=wall)))
+    scene = load_scene(write_scene(BOX_SCENE.format(extra=WALL)))
     renderer = Renderer(ctx, scene)
     upside_down = Camera(position=(0.0, 1.6, 4.0), target=(0.0, 0.3, 0.0), up=(0.0, -1.0, 0.0))
     for encoding, box_wins in (("exact", True), ("seed", False)):

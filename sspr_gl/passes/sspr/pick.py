@@ -5,20 +5,9 @@ Reads: the full-size scene depth and layer 0 of targets.projection (the least he
 Writes: layer 1 of targets.projection, by atomic min: the source whose height that is.
 """
 
-import moderngl
-
-from ..compute import ShaderVariants, dispatch, set_uniforms
-from ..targets import FrameTargets
-from .targets import SSPRTargets
+from .project import ProjectPass
 
 
-class PickPass:
-    def __init__(self, ctx: moderngl.Context):
-        self.shaders = ShaderVariants(ctx, "sspr_pick.comp")
-
-    def run(self, frame: FrameTargets, targets: SSPRTargets, uniforms: dict):
-        shader = self.shaders(targets.layout.defines())
-        set_uniforms(shader, {"rt_size": targets.size, **uniforms})
-        frame.depth.use(0)
-        targets.bind_projection()
-        dispatch(shader, targets.size)
+class PickPass(ProjectPass):
+    """Runs over the same sources with the same inputs as Project; only its shader differs."""
+    shader_file = "sspr_pick.comp"

@@ -30,8 +30,10 @@ def mirror_uniforms(view: FrameView, params: Params) -> dict:
 
 
 class ProjectPass:
+    shader_file = "sspr_project.comp"
+
     def __init__(self, ctx: moderngl.Context):
-        self.shaders = ShaderVariants(ctx, "sspr_project.comp")
+        self.shaders = ShaderVariants(ctx, self.shader_file)
 
     def run(self, frame: FrameTargets, targets: SSPRTargets, uniforms: dict):
         shader = self.shaders(targets.layout.defines())
