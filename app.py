@@ -1,10 +1,54 @@
-"""The interactive viewer's entry point. The viewer itself is not built yet; until it is, this
-says how to render headless."""
+"""The interactive viewer: `python app.py [SCENE]` opens a window with SSPR and imgui controls.
 
+    python app.py [SCENE] [--size WxH] [--set name=value]... [--frames N --screenshot out.png]
+
+With --frames it draws N frames in a real window, writes the screenshot (UI included) and exits:
+the automated run the tests and CI use under xvfb-run. Bad input ends with one message on stderr
+and exit status 2, as the sspr command does.
+"""
+
+import argparse
 import sys
+from pathlib import Path
+
+from sspr_gl import params as params_module
+from sspr_gl.cli import EXIT_BAD_INPUT, _positive_int, _size
+from sspr_gl.errors import UserError
+from sspr_gl.scene import load_scene
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(prog="app.py", description="The sspr-gl viewer (glfw, imgui).")
+    parser.add_argument("scene", nargs="?", metavar="SCENE",
+                        help="a shipped scene's name (default, hall, dense) or a path to a .toml file")
+    parser.add_argument("--size", type=_size, default=(1280, 720), metavar="WxH",
+                        help="window size in pixels (default 1280x720)")
+    parser.add_argument("--set", action="append", default=[], metavar="name=value", dest="assignments",
+                        help="set a parameter (repeatable): " + ", ".join(params_module.SPECS))
+    parser.add_argument("--frames", type=_positive_int, metavar="N", help="draw N frames, then exit")
+    parser.add_argument("--screenshot", type=Path, metavar="PNG",
+                        help="with --frames: write the last frame, UI included, to this PNG")
+    return parser
+
+
+def main(argv=None) -> int:
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    if args.screenshot is not None and args.frames is None:
+        parser.error("--screenshot needs --frames")
+    try:
+        from sspr_gl.viewer.state import ViewerState
+        from sspr_gl.viewer.window import run
+
+        state = ViewerState.of(load_scene(args.scene))
+        for assignment in args.assignments:
+            state.set_text(assignment, Path.cwd())
+        run(state, args.size, args.frames, args.screenshot)
+    except UserError as error:
+        print(f"app.py: error: {error}", file=sys.stderr)
+        return EXIT_BAD_INPUT
+    return 0
+
 
 if __name__ == "__main__":
-    print("sspr-gl's interactive viewer is not built yet. Render headless instead:\n"
-          "  .venv/bin/sspr render [SCENE] --out DIR   (SCENE: default, hall, dense or a .toml path)\n"
-          "  .venv/bin/sspr render --help              (sizes, camera flags, --set, --dump)")
-    sys.exit(0)
+    sys.exit(main())

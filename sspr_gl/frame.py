@@ -48,6 +48,13 @@ class Renderer:
         self.floor_pass = FloorPass(ctx, scene)
         self.methods = {}
         self.targets: FrameTargets | None = None
+        self.reflection: moderngl.Texture | None = None  # the last frame's, for the viewer to show
+
+    def use_scene(self, scene: Scene):
+        """Draw `scene` from now on: this renderer's scene with its objects moved, nothing else
+        changed (see ScenePass.upload)."""
+        self.scene_pass.upload(scene)
+        self.scene = scene
 
     def method(self, name: str):
         if name not in self.methods:
@@ -79,7 +86,7 @@ class Renderer:
 
         with timer.measure("scene"):
             self.scene_pass.run(targets, view)
-        reflection = method.run(targets, view, params, timer)
+        reflection = self.reflection = method.run(targets, view, params, timer)
         buffers = self._dump_buffers(targets, view, method, reflection) if dump else None
         with timer.measure("floor"):
             self.floor_pass.run(targets, view, reflection, params)

@@ -51,10 +51,18 @@ class ScenePass:
         vertices, indices = bake(scene)
         self.vertex_array = None
         if len(indices):
+            self.vertices = ctx.buffer(vertices)
             self.vertex_array = ctx.vertex_array(
-                self.program,
-                [(ctx.buffer(vertices), "3f 3f 3f", "in_position", "in_normal", "in_color")],
+                self.program, [(self.vertices, "3f 3f 3f", "in_position", "in_normal", "in_color")],
                 index_buffer=ctx.buffer(indices), index_element_size=4)
+
+    def upload(self, scene: Scene):
+        """Take `scene`: the same objects, moved. Their vertices are rewritten in place, so no
+        GPU object is made (the viewer moves an object while it is dragged)."""
+        vertices, _ = bake(scene)
+        if self.vertex_array is not None:
+            self.vertices.write(vertices)
+        self.scene = scene
 
     def run(self, targets: FrameTargets, view: FrameView):
         self.draw(targets.framebuffer, view.view_proj, (*self.scene.background, 1.0))

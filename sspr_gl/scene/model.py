@@ -68,5 +68,11 @@ class Scene:
         raise UserError(f"follow_target: no object named {params.follow_target!r} in {self.path} "
                         f"(objects: {names})")
 
+    def with_object_moved(self, name: str, offset: tuple[float, float, float]) -> Scene:
+        """The scene with one object translated by `offset` (the viewer moves its follow target)."""
+        objects = tuple(dataclasses.replace(obj, mesh=obj.mesh.copy().apply_translation(offset))
+                        if obj.name == name else obj for obj in self.objects)
+        return dataclasses.replace(self, objects=objects)
+
     def with_camera(self, **changes) -> Scene:
         return dataclasses.replace(self, camera=dataclasses.replace(self.camera, **changes))

@@ -1,0 +1,84 @@
+"""What the viewer shows, without a window: the scene, the parameters, the camera and the view.
+
+Every parameter edit goes through `ViewerState.set`, the one path the panel's controls, the
+`--set` flags of automated runs and the tests take; it checks the value against params.SPECS as
+a scene file's would be, so the viewer can never hold a value the CLI would refuse.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from pathlib import Path
+
+from .. import params as params_module
+from ..params import SPECS, Params
+from ..scene import Scene, load_scene
+from .camera_rig import CameraRig
+
+VIEWS = {
+    "final": "Final image",
+    "reflection": "Reflection only",
+    "hash": "Decoded hash (SSPR)",
+    "reference": "Planar reference",
+    "error": "Error vs planar",
+    "split": "Split: method | planar",
+}
+NEEDS_REFERENCE = ("reference", "error", "split")  # the views that render the planar reference too
+
+
+@dataclasses.dataclass
+class ViewerState:
+    scene: Scene
+    params: Params
+    rig: CameraRig
+    view: str = "final"
+
+    @classmethod
+    def of(cls, scene: Scene) -> ViewerState:
+        return cls(scene, scene.params, CameraRig(scene.camera))
+
+    @property
+    def camera(self):
+        return self.rig.camera
+
+    def set(self, name: str, value) -> None:
+        """Set one parameter, checked as a scene file's value is; UserError if it is refused."""
+        value = params_module.coerce(SPECS[name], value, name)
+        changed = self.params.replace(**{name: value})
+        self.scene.plane_height(changed)   # a follow_target the scene lacks
+        changed.noise_texture_path()       # a texture that is not there
+        self.params = changed
+
+    def set_text(self, assignment: str, cwd: Path) -> None:
+        """A `--set name=value` flag, parsed as the CLI parses it, then set as a control sets it."""
+        name = assignment.partition("=")[0].strip()
+        parsed = params_module.parse_assignments([assignment], self.params, cwd)
+        self.set(name, getattr(parsed, name))
+
+    def views(self) -> list[str]:
+        """The views this method has: the decoded hash exists only for SSPR."""
+        return [view for view in VIEWS if view != "hash" or self.params.method == "sspr"]
+
+    def set_view(self, view: str) -> None:
+        if view not in VIEWS:
+            raise ValueError(f"unknown view {view!r}")
+        self.view = view
+
+    @property
+    def shown_view(self) -> str:
+        """The view drawn: the chosen one, or the final image where this method lacks it."""
+        return self.view if self.view in self.views() else "final"
+
+    def reset(self) -> None:
+        """Back to the scene file's parameters and camera."""
+        self.params = self.scene.params
+        self.rig = CameraRig(self.scene.camera)
+
+    def switch_scene(self, name_or_path: str) -> None:
+        self.scene = load_scene(name_or_path)
+        self.reset()
+
+    def move_object(self, name: str, height: float) -> None:
+        """Put the object's lowest point at `height` (the panel drags the follow target with it)."""
+        obj = next(obj for obj in self.scene.objects if obj.name == name)
+        self.scene = self.scene.with_object_moved(name, (0.0, height - obj.base_height, 0.0))

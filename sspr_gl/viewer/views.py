@@ -1,0 +1,72 @@
+"""The viewer's views: one frame drawn by the Renderer, then the chosen texture shown in a
+framebuffer (the window's, or an offscreen one) through a full-screen triangle.
+
+Reads: the Renderer's FrameTargets (final image), the method's reflection, the SSPR projection
+       buffer (decoded by glsl/viewer_hash.frag), and for the reference views the planar final.
+Writes: the whole of the given framebuffer.
+
+Views (state.VIEWS): the final image; the reflection alone (unpremultiplied); the decoded hash;
+and, drawn only while one of them is on, the planar reference, the error heat map against it
+(per pixel on the GPU: metrics.py's FLIP is far too slow per frame) and the split screen.
+"""
+
+from __future__ import annotations
+
+import moderngl
+
+from ..frame import Renderer
+from ..gl import shaders
+from ..passes.targets import remade
+from ..timing import NoTimer
+from .state import NEEDS_REFERENCE, ViewerState
+
+SHOW = {"image": 0, "unpremultiply": 1, "split": 2, "error": 3}  # glsl/viewer_show.frag
+ERROR_FULL_SCALE = 0.25  # RGB distance (0 .. 1) at the top of the heat map's ramp
+
+
+def sspr_projection(renderer: Renderer) -> moderngl.Texture:
+    """The SSPR projection buffer of the last frame: the one place that knows where it lives."""
+    return renderer.method("sspr").targets.projection
+
+
+class Views:
+    def __init__(self, ctx: moderngl.Context):
+        self.ctx = ctx
+        self.show_program = shaders.program(ctx, "viewer_quad.vert", "viewer_show.frag")
+        self.show_program["error_full_scale"].value = ERROR_FULL_SCALE
+        self.hash_program = shaders.program(ctx, "viewer_quad.vert", "viewer_hash.frag")
+        self.show_triangle = ctx.vertex_array(self.show_program, [])
+        self.hash_triangle = ctx.vertex_array(self.hash_program, [])
+        self.reference: moderngl.Texture | None = None  # the planar final image, made on first use
+
+    def draw(self, renderer: Renderer, state: ViewerState, framebuffer: moderngl.Framebuffer, timer):
+        """Render the frame at the framebuffer's size and show the state's view in it."""
+        size = framebuffer.size
+        view = state.shown_view
+        if view in NEEDS_REFERENCE:
+            renderer.draw(size, state.params.replace(method="planar"), state.camera, timer=NoTimer())
+            self.reference = remade(self.reference, size, lambda size: self.ctx.texture(size, 4))
+            self.ctx.copy_framebuffer(self.reference, renderer.targets.framebuffer)
+        renderer.draw(size, state.params, state.camera, timer=timer)
+        final = renderer.targets.color
+
+        framebuffer.use()
+        self.ctx.disable(moderngl.DEPTH_TEST | moderngl.BLEND)
+        if view == "hash":
+            self.hash_program["viewport_size"].value = size
+            sspr_projection(renderer).use(0)
+            self.hash_triangle.render(moderngl.TRIANGLES, vertices=3)
+            return
+        image, other, show = {
+            "final": (final, None, "image"),
+            "reflection": (renderer.reflection, None, "unpremultiply"),
+            "reference": (self.reference, None, "image"),
+            "error": (final, self.reference, "error"),
+            "split": (final, self.reference, "split"),
+        }[view]
+        image.use(0)
+        if other is not None:
+            other.use(1)
+        self.show_program["show"].value = SHOW[show]
+        self.show_program["viewport_size"].value = size
+        self.show_triangle.render(moderngl.TRIANGLES, vertices=3)
