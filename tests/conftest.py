@@ -53,6 +53,23 @@ def write_scene(tmp_path):
     return write
 
 
+GPU_FACTORIES = ("buffer", "texture", "texture_array", "depth_texture", "framebuffer", "renderbuffer", "program",
+                 "compute_shader", "vertex_array", "query", "sampler")
+
+
+def record_gpu_objects(ctx, monkeypatch, record):
+    """Call record(factory name, object) for every GPU object made through the context."""
+    context_type = type(ctx)
+    for name in GPU_FACTORIES:
+        original = getattr(context_type, name)
+
+        def recording(self, *args, _original=original, _name=name, **kwargs):
+            made = _original(self, *args, **kwargs)
+            record(_name, made)
+            return made
+        monkeypatch.setattr(context_type, name, recording)
+
+
 @pytest.fixture(scope="session")
 def renderers(ctx):
     """Renderers for the shipped scenes, made once per session."""

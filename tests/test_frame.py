@@ -1,6 +1,7 @@
 """Drawing a frame creates no GPU object: only a change of size or RT size re-makes targets."""
 
 import pytest
+from conftest import record_gpu_objects
 
 from sspr_gl.frame import Renderer
 from sspr_gl.params import SPECS
@@ -11,15 +12,7 @@ from sspr_gl.scene import load_scene
 def creations(ctx, monkeypatch):
     """Counts every GPU object made through the context."""
     made = []
-    context_type = type(ctx)
-    for name in ("buffer", "texture", "texture_array", "depth_texture", "framebuffer", "renderbuffer", "program",
-                 "compute_shader", "vertex_array", "query", "sampler"):
-        original = getattr(context_type, name)
-
-        def counting(self, *args, _original=original, _name=name, **kwargs):
-            made.append(_name)
-            return _original(self, *args, **kwargs)
-        monkeypatch.setattr(context_type, name, counting)
+    record_gpu_objects(ctx, monkeypatch, lambda name, _: made.append(name))
     return made
 
 

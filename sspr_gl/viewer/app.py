@@ -156,6 +156,11 @@ class Viewer:
             rig.zoom(io.mouse_wheel)
 
     def release(self):
+        """Release what the viewer made for itself (the Renderer's objects stay with it)."""
+        if self.renderer.targets is not None:
+            # The canvas may be current, and the current framebuffer must never be a released
+            # one (see FrameTargets): the Renderer's outlives it.
+            self.renderer.targets.framebuffer.use()
         self.ui.release()
         if self.canvas:
             self.canvas.release()

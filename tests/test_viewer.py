@@ -1,0 +1,242 @@
+"""The viewer without a window, on the session's EGL context: the panel, the views, parameter
+edits through the sliders' own path, resizes, the camera rig. Each frame is a whole viewer frame
+(imgui UI included) drawn into the viewer's canvas and read back."""
+
+import moderngl
+import numpy as np
+import pytest
+from conftest import record_gpu_objects
+from imgui_bundle import imgui, implot
+
+from sspr_gl.errors import UserError
+from sspr_gl.frame import Renderer
+from sspr_gl.gl.readback import read_rgba, read_uint
+from sspr_gl.params import SPECS
+from sspr_gl.passes.sspr import decode_sources
+from sspr_gl.scene import load_scene
+from sspr_gl.viewer import panel
+from sspr_gl.viewer.app import Viewer
+from sspr_gl.viewer.camera_rig import CameraRig
+from sspr_gl.viewer.state import VIEWS, ViewerState
+from sspr_gl.viewer.views import sspr_projection
+
+SIZE = (800, 300)
+
+
+@pytest.fixture
+def ui():
+    imgui.create_context()
+    implot.create_context()
+    imgui.get_io().set_ini_filename("")
+    yield
+    implot.destroy_context()
+    imgui.destroy_context()
+
+
+@pytest.fixture
+def viewer(ctx, ui):
+    made = Viewer(ctx, ViewerState.of(load_scene("default")))
+    yield made
+    made.release()
+
+
+def draw(viewer, size=SIZE) -> np.ndarray:
+    """One viewer frame; the canvas as float RGB, in GL order (row 0 = bottom)."""
+    io = imgui.get_io()
+    io.display_size = size
+    io.delta_time = 1.0 / 60.0
+    imgui.new_frame()
+    return read_rgba(viewer.frame(size))[..., :3]
+
+
+def scene_part(image: np.ndarray) -> np.ndarray:
+    """The pixels right of the panel, which is docked to the left edge."""
+    return image[:, panel.PANEL_WIDTH + 1:]
+
+
+def test_final_view_is_the_renderers_final_image_and_the_panel_covers_its_side(viewer, renderers):
+    image = draw(viewer)
+    truth = renderers("default").render(SIZE).final[..., :3]
+    np.testing.assert_array_equal(scene_part(image), scene_part(truth))
+    panel_part, truth_panel = image[:, :panel.PANEL_WIDTH], truth[:, :panel.PANEL_WIDTH]
+    assert np.abs(panel_part - truth_panel).mean() > 0.05  # the panel is drawn over the scene
+    assert (panel_part.max(axis=-1) > 0.8).mean() > 0.01  # with light text on it
+
+
+def test_every_parameter_has_a_control_with_the_specs_range(viewer, monkeypatch):
+    seen = {}
+    for widget in ("slider_float", "slider_int", "combo", "color_edit3"):
+        original = getattr(imgui, widget)
+
+        def recording(label, *args, _original=original, _widget=widget, **kwargs):
+            seen[label] = (_widget, args)
+            return _original(label, *args, **kwargs)
+        monkeypatch.setattr(imgui, widget, recording)
+    draw(viewer)
+    kinds = {"float": "slider_float", "int": "slider_int", "color": "color_edit3",
+             "choice": "combo", "object": "combo", "texture": "combo"}
+    for spec in SPECS.values():
+        widget, args = seen[spec.name]
+        assert widget == kinds[spec.kind], spec.name
+        if spec.kind in ("float", "int"):
+            assert args[1:3] == (spec.low, spec.high), spec.name
+        if spec.kind == "choice":
+            assert args[1] == [str(choice) for choice in spec.choices], spec.name
+    assert seen["follow_target"][1][1] == ["none", *(obj.name for obj in viewer.state.scene.objects)]
+
+
+def test_sspr_intensity_zero_removes_the_reflection(viewer):
+    with_reflection = scene_part(draw(viewer))
+    viewer.state.set("sspr_intensity", 0.0)
+    without = scene_part(draw(viewer))
+    viewer.state.set("method", "planar")  # another reflection, also not shown: the same floor
+    planar_without = scene_part(draw(viewer))
+    np.testing.assert_array_equal(without, planar_without)
+    assert (np.abs(with_reflection - without).max(axis=-1) > 0.1).mean() > 0.02
+
+
+def test_rt_scale_4_blurs_the_reflection(viewer):
+    viewer.state.set_view("reflection")
+    images = {}
+    for rt_scale in (1, 4):
+        viewer.state.set("rt_scale", rt_scale)
+        images[rt_scale] = scene_part(draw(viewer))
+    reflected = (images[1].max(axis=-1) > 0.02) & (images[4].max(axis=-1) > 0.02)
+    assert reflected.mean() > 0.02
+
+    def detail(image):  # mean |Laplacian| where both show a reflection: what a blur takes away
+        laplacian = (image[1:-1, 2:] + image[1:-1, :-2] + image[2:, 1:-1] + image[:-2, 1:-1]
+                     - 4 * image[1:-1, 1:-1])
+        return np.abs(laplacian).sum(axis=-1)[reflected[1:-1, 1:-1]].mean()
+    assert detail(images[4]) < 0.5 * detail(images[1])
+
+
+def test_a_refused_value_leaves_the_parameters_as_they_were(viewer):
+    before = viewer.state.params
+    for name, value in (("rt_scale", 3), ("fade_vertical", 1.5), ("follow_target", "nothing"),
+                        ("noise_texture", "no_such_texture")):
+        with pytest.raises(UserError):
+            viewer.state.set(name, value)
+    assert viewer.state.params == before
+
+
+def test_hash_view_shows_the_decoded_source_offsets(viewer):
+    viewer.state.set_view("hash")
+    image = draw(viewer)
+    sources = decode_sources(read_uint(sspr_projection(viewer.renderer)))
+    rt_h, rt_w = sources.shape[:2]
+    ys, xs = np.mgrid[0:SIZE[1], 0:SIZE[0]]
+    tx, ty = (xs + 0.5) * rt_w // SIZE[0], (ys + 0.5) * rt_h // SIZE[1]
+    source = sources[ty.astype(int), tx.astype(int)]
+    empty = source[..., 0] < 0
+    red = np.clip(0.5 + (source[..., 0] - tx) / rt_w, 0, 1)
+    green = np.clip((source[..., 1] - ty) / rt_h, 0, 1)
+    keep = np.s_[:, panel.PANEL_WIDTH + 1:]
+    assert (~empty[keep]).mean() > 0.05
+    np.testing.assert_allclose(image[keep][~empty[keep]][:, 0], red[keep][~empty[keep]], atol=1.5 / 255)
+    np.testing.assert_allclose(image[keep][~empty[keep]][:, 1], green[keep][~empty[keep]], atol=1.5 / 255)
+    assert np.all(image[keep][empty[keep]] == 0)
+
+
+def test_reference_error_and_split_views_against_the_planar_render(viewer, renderers):
+    params = viewer.state.params
+    final = renderers("default").render(SIZE, params).final[..., :3]
+    reference = renderers("default").render(SIZE, params.replace(method="planar")).final[..., :3]
+    viewer.state.set_view("reference")
+    np.testing.assert_array_equal(scene_part(draw(viewer)), scene_part(reference))
+
+    viewer.state.set_view("split")
+    split = draw(viewer)
+    middle = SIZE[0] // 2
+    np.testing.assert_array_equal(split[:, panel.PANEL_WIDTH + 1:middle - 1], final[:, panel.PANEL_WIDTH + 1:middle - 1])
+    np.testing.assert_array_equal(split[:, middle + 1:], reference[:, middle + 1:])
+
+    viewer.state.set_view("error")
+    error = scene_part(draw(viewer))
+    differs = np.abs(scene_part(final) - scene_part(reference)).max(axis=-1) > 0.05
+    assert differs.mean() > 0.01
+    assert error[differs].mean() > 5 * error[~differs].mean()
+    viewer.state.set("method", "planar")  # the reference against itself: no error anywhere
+    assert scene_part(draw(viewer)).max() < 0.02
+
+
+def test_views_the_method_lacks_fall_back_to_the_final_image(viewer):
+    viewer.state.set_view("hash")
+    viewer.state.set("method", "ssr")
+    assert "hash" not in viewer.state.views()
+    assert viewer.state.shown_view == "final"
+    assert set(viewer.state.views()) == set(VIEWS) - {"hash"}
+
+
+def test_resizing_many_times_keeps_the_gpu_objects_constant(viewer, ctx, monkeypatch):
+    made = []
+    record_gpu_objects(ctx, monkeypatch, lambda _, obj: made.append(obj))
+
+    def live():
+        return sum(not isinstance(obj.mglo, moderngl.InvalidObject) for obj in made)
+    for view in ("hash", "error", "final"):  # every kind of target, made once
+        viewer.state.set_view(view)
+        draw(viewer, (320, 200))
+    first = live()
+    rng = np.random.default_rng(1)
+    for _ in range(25):
+        viewer.state.set_view(rng.choice(["final", "error", "hash", "reflection"]))
+        viewer.state.set("rt_scale", int(rng.choice([1, 2, 4, 8])))
+        draw(viewer, (int(rng.integers(64, 400)), int(rng.integers(48, 300))))
+    viewer.state.set_view("final")
+    draw(viewer, (320, 200))
+    assert len(made) > first  # the resizes did re-make targets...
+    assert live() == first    # ...and released every one they replaced
+
+
+def test_moving_the_follow_target_moves_the_plane_and_makes_no_gpu_object(viewer, ctx, monkeypatch):
+    viewer.state.set("follow_target", "gold_torus")
+    draw(viewer)
+    base = viewer.plane_y
+    made = []
+    record_gpu_objects(ctx, monkeypatch, lambda name, _: made.append(name))
+    viewer.move_object("gold_torus", base + 0.3)
+    moved = draw(viewer)
+    assert made == []
+    assert viewer.plane_y == pytest.approx(base + 0.3)
+    monkeypatch.undo()
+    fresh = Renderer(ctx, viewer.state.scene).render(SIZE, viewer.state.params, viewer.state.camera).final
+    np.testing.assert_array_equal(scene_part(moved), scene_part(fresh[..., :3]))
+
+
+def test_camera_rig_orbit_pan_zoom_and_fly():
+    camera = load_scene("default").camera
+    rig = CameraRig(camera)
+    distance = np.linalg.norm(np.subtract(camera.position, camera.target))
+    rig.orbit(120, -40)
+    assert rig.camera.target == camera.target
+    assert np.linalg.norm(np.subtract(rig.camera.position, rig.camera.target)) == pytest.approx(distance)
+    assert rig.camera.position != camera.position
+
+    rig = CameraRig(camera)
+    rig.zoom(2)
+    assert np.linalg.norm(np.subtract(rig.camera.position, camera.target)) == pytest.approx(distance * 0.81)
+
+    rig = CameraRig(camera)
+    rig.pan(30, 10, 720)
+    shift = np.subtract(rig.camera.position, camera.position)
+    np.testing.assert_allclose(np.subtract(rig.camera.target, camera.target), shift)
+    assert abs(shift @ camera.forward) < 1e-9  # across the view, not along it
+
+    rig = CameraRig(camera)
+    rig.fly(1, 0, 0, 0.5)
+    np.testing.assert_allclose(np.subtract(rig.camera.position, camera.position), camera.forward * 1.0)
+    rig.look(50, 20)
+    np.testing.assert_allclose(rig.camera.position, np.add(camera.position, camera.forward))
+    assert not np.allclose(rig.camera.forward, camera.forward)
+
+
+def test_set_text_parses_like_the_cli_and_reset_restores_the_scene(viewer, tmp_path):
+    state = viewer.state
+    state.set_text("final_color=0.5,0.25,1", tmp_path)
+    state.rig.orbit(100, 0)
+    assert state.params.final_color == (0.5, 0.25, 1.0)
+    with pytest.raises(UserError):
+        state.set_text("rt_scale=three", tmp_path)
+    state.reset()
+    assert state.params == state.scene.params and state.camera == state.scene.camera
