@@ -1,6 +1,7 @@
 """The interactive viewer: `python app.py [SCENE]` opens a window with SSPR and imgui controls.
 
-    python app.py [SCENE] [--size WxH] [--set name=value]... [--frames N --screenshot out.png]
+    python app.py [SCENE] [--size WxH] [--preset FILE] [--set name=value]...
+                  [--frames N [--screenshot out.png]]
 
 With --frames it draws N frames in a real window, writes the screenshot (UI included) and exits:
 the automated run the tests and CI use under xvfb-run. Bad input ends with one message on stderr
@@ -15,6 +16,8 @@ from sspr_gl import params as params_module
 from sspr_gl.cli import EXIT_BAD_INPUT, _positive_int, _size
 from sspr_gl.errors import UserError
 from sspr_gl.scene import load_scene
+from sspr_gl.viewer.state import ViewerState
+from sspr_gl.viewer.window import run
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -23,6 +26,8 @@ def build_parser() -> argparse.ArgumentParser:
                         help="a shipped scene's name (default, hall, dense) or a path to a .toml file")
     parser.add_argument("--size", type=_size, default=(1280, 720), metavar="WxH",
                         help="window size in pixels (default 1280x720)")
+    parser.add_argument("--preset", type=Path, metavar="FILE",
+                        help="start from a preset (parameters and camera, as the viewer saves them)")
     parser.add_argument("--set", action="append", default=[], metavar="name=value", dest="assignments",
                         help="set a parameter (repeatable): " + ", ".join(params_module.SPECS))
     parser.add_argument("--frames", type=_positive_int, metavar="N", help="draw N frames, then exit")
@@ -37,10 +42,9 @@ def main(argv=None) -> int:
     if args.screenshot is not None and args.frames is None:
         parser.error("--screenshot needs --frames")
     try:
-        from sspr_gl.viewer.state import ViewerState
-        from sspr_gl.viewer.window import run
-
         state = ViewerState.of(load_scene(args.scene))
+        if args.preset is not None:
+            state.load_preset(args.preset)
         for assignment in args.assignments:
             state.set_text(assignment, Path.cwd())
         run(state, args.size, args.frames, args.screenshot)

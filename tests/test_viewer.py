@@ -10,15 +10,13 @@ from imgui_bundle import imgui, implot
 
 from sspr_gl.errors import UserError
 from sspr_gl.frame import Renderer
-from sspr_gl.gl.readback import read_rgba, read_uint
+from sspr_gl.gl.readback import read_rgba
 from sspr_gl.params import SPECS
-from sspr_gl.passes.sspr import decode_sources
 from sspr_gl.scene import load_scene
 from sspr_gl.viewer import panel
 from sspr_gl.viewer.app import Viewer
 from sspr_gl.viewer.camera_rig import CameraRig
 from sspr_gl.viewer.state import VIEWS, ViewerState
-from sspr_gl.viewer.views import sspr_projection
 
 SIZE = (800, 300)
 
@@ -120,22 +118,24 @@ def test_a_refused_value_leaves_the_parameters_as_they_were(viewer):
     assert viewer.state.params == before
 
 
-def test_hash_view_shows_the_decoded_source_offsets(viewer):
+@pytest.mark.parametrize("encoding, storage", [("seed", "image"), ("exact", "image"), ("seed", "ssbo")])
+def test_hash_view_shows_the_decoded_source_offsets(viewer, encoding, storage):
+    viewer.state.set("encoding", encoding)
+    viewer.state.set("projection_buffer", storage)
     viewer.state.set_view("hash")
     image = draw(viewer)
-    sources = decode_sources(read_uint(sspr_projection(viewer.renderer)))
+    sources = viewer.renderer.method("sspr").dump()["source"]  # numpy's decode of the same buffer
     rt_h, rt_w = sources.shape[:2]
     ys, xs = np.mgrid[0:SIZE[1], 0:SIZE[0]]
-    tx, ty = (xs + 0.5) * rt_w // SIZE[0], (ys + 0.5) * rt_h // SIZE[1]
-    source = sources[ty.astype(int), tx.astype(int)]
-    empty = source[..., 0] < 0
-    red = np.clip(0.5 + (source[..., 0] - tx) / rt_w, 0, 1)
-    green = np.clip((source[..., 1] - ty) / rt_h, 0, 1)
+    tx, ty = (2 * xs + 1) * rt_w // (2 * SIZE[0]), (2 * ys + 1) * rt_h // (2 * SIZE[1])  # under each centre
+    source = sources[ty, tx]
     keep = np.s_[:, panel.PANEL_WIDTH + 1:]
-    assert (~empty[keep]).mean() > 0.05
-    np.testing.assert_allclose(image[keep][~empty[keep]][:, 0], red[keep][~empty[keep]], atol=1.5 / 255)
-    np.testing.assert_allclose(image[keep][~empty[keep]][:, 1], green[keep][~empty[keep]], atol=1.5 / 255)
-    assert np.all(image[keep][empty[keep]] == 0)
+    filled = source[keep][..., 0] >= 0
+    assert filled.mean() > 0.05
+    expected = np.stack([np.clip(0.5 + (source[..., 0] - tx) / rt_w, 0, 1),
+                         np.clip((source[..., 1] - ty) / rt_h, 0, 1)], axis=-1)[keep]
+    np.testing.assert_allclose(image[keep][..., :2][filled], expected[filled], atol=1.5 / 255)
+    assert np.all(image[keep][~filled] == 0)
 
 
 def test_reference_error_and_split_views_against_the_planar_render(viewer, renderers):
@@ -240,3 +240,25 @@ def test_set_text_parses_like_the_cli_and_reset_restores_the_scene(viewer, tmp_p
         state.set_text("rt_scale=three", tmp_path)
     state.reset()
     assert state.params == state.scene.params and state.camera == state.scene.camera
+
+
+def test_a_saved_preset_loads_back_parameters_and_camera(viewer, tmp_path):
+    state = viewer.state
+    state.set("rt_scale", 4)
+    state.set("final_color", (0.2, 0.4, 0.6))
+    state.set("follow_target", "gold_torus")
+    state.rig.orbit(80, 30)
+    saved_params, saved_camera = state.params, state.camera
+    viewer.preset_path = str(tmp_path / "view.toml")
+    viewer.save_preset()
+    state.reset()
+    assert state.params != saved_params
+    viewer.load_preset()
+    assert state.params == saved_params
+    np.testing.assert_allclose(state.camera.position, saved_camera.position)
+
+    (tmp_path / "bad.toml").write_text("[sspr]\nrt_scale = 3\n")
+    viewer.preset_path = str(tmp_path / "bad.toml")
+    with pytest.raises(UserError):
+        viewer.load_preset()
+    assert state.params == saved_params

@@ -22,7 +22,6 @@ from ..gl.readback import read_rgba
 from ..output import write_outputs, write_png
 from ..passes.targets import remade
 from ..timing import timer_for
-from .camera_rig import CameraRig
 from .imgui_renderer import ImguiRenderer
 from .panel import draw_panel
 from .state import ViewerState
@@ -94,15 +93,11 @@ class Viewer:
         self.renderer.use_scene(self.state.scene)
 
     def save_preset(self):
-        from ..preset import write_preset  # TEMP until rebase
-        write_preset(Path(self.preset_path), self.state.params, self.state.camera)
+        self.state.save_preset(Path(self.preset_path))
         self.message = f"wrote {self.preset_path}"
 
     def load_preset(self):
-        from ..preset import load_preset  # TEMP until rebase
-        loaded = load_preset(Path(self.preset_path), self.state.scene)
-        self.state.params = loaded.params
-        self.state.rig = CameraRig(loaded.camera)
+        self.state.load_preset(Path(self.preset_path))
         self.message = f"loaded {self.preset_path}"
 
     def request_screenshot(self):

@@ -19,7 +19,7 @@ from ..params import SPECS, Spec
 from .state import VIEWS
 
 PANEL_WIDTH = 340  # the panel is docked to the left edge, full height
-PLOT_HEIGHT = 170
+PLOT_HEIGHT = 190
 LOG_SLIDER_DECADES = 3  # ranges wider than this many decades get a logarithmic slider
 GROUP_TITLES = {params_module.REFLECTION: "Reflection method  [reflection]",
                 params_module.RENDER: "SSPRRender  [sspr]", params_module.BUMP: "SSPR_Bump  [floor]"}
@@ -33,6 +33,7 @@ def draw_panel(viewer):
     imgui.push_item_width(PANEL_WIDTH * 0.5)
     _scene_section(viewer)
     _view_section(viewer)
+    _timings_section(viewer)
     for group in params_module.GROUPS:
         if imgui.collapsing_header(GROUP_TITLES[group], imgui.TreeNodeFlags_.default_open):
             for spec in SPECS.values():
@@ -40,7 +41,6 @@ def draw_panel(viewer):
                     _guarded(viewer, lambda spec=spec: _control(viewer, spec))
             if group == params_module.RENDER:
                 _follow_target_height(viewer)
-    _timings_section(viewer)
     _files_section(viewer)
     if viewer.message:
         imgui.separator()
@@ -126,20 +126,24 @@ def _view_section(viewer):
 
 
 def _timings_section(viewer):
+    """A rolling plot of each pass's time and the frame time, titled with the clock they were
+    taken with."""
     history = viewer.history
     if not imgui.collapsing_header("Timings", imgui.TreeNodeFlags_.default_open):
         return
     series = history.series()
-    clock = history.clock.split(" (")[0]
-    imgui.text_wrapped(f"clock: {history.clock}")
-    if implot.begin_plot(f"ms per pass, {clock}##timings", (-1, PLOT_HEIGHT)):
+    brief_clock, _, why = history.clock.partition(" (")
+    if implot.begin_plot(f"{brief_clock}##timings", (-1, PLOT_HEIGHT)):
         implot.setup_axes("frame", "ms", implot.AxisFlags_.auto_fit, implot.AxisFlags_.auto_fit)
+        implot.setup_legend(implot.Location_.south, implot.LegendFlags_.outside | implot.LegendFlags_.horizontal)
         for name, values in series.items():
             if len(values):
                 implot.plot_line(name, values)
         implot.end_plot()
-    last = ", ".join(f"{name} {values[-1]:.2f}" for name, values in series.items() if len(values))
-    imgui.text_wrapped(f"last (ms): {last}")
+    if why:
+        imgui.text_wrapped(f"clock: {history.clock}")
+    last = ", ".join(f"{name} {values[-1]:.1f}" for name, values in series.items() if len(values))
+    imgui.text_wrapped(f"last frame, ms: {last}")
 
 
 def _files_section(viewer):

@@ -12,6 +12,7 @@ from pathlib import Path
 
 from .. import params as params_module
 from ..params import SPECS, Params
+from ..preset import load_preset, write_preset
 from ..scene import Scene, load_scene
 from .camera_rig import CameraRig
 
@@ -73,6 +74,15 @@ class ViewerState:
         """Back to the scene file's parameters and camera."""
         self.params = self.scene.params
         self.rig = CameraRig(self.scene.camera)
+
+    def save_preset(self, path: Path) -> None:
+        write_preset(path, self.params, self.camera)
+
+    def load_preset(self, path: Path) -> None:
+        """The preset's parameters and camera over this scene's; UserError on a bad file."""
+        loaded = load_preset(path, self.scene)
+        self.params = loaded.params
+        self.rig = CameraRig(loaded.camera)
 
     def switch_scene(self, name_or_path: str) -> None:
         self.scene = load_scene(name_or_path)

@@ -16,6 +16,7 @@ import moderngl
 
 from ..frame import Renderer
 from ..gl import shaders
+from ..passes.sspr import SSPRTargets
 from ..passes.targets import remade
 from ..timing import NoTimer
 from .state import NEEDS_REFERENCE, ViewerState
@@ -24,9 +25,10 @@ SHOW = {"image": 0, "unpremultiply": 1, "split": 2, "error": 3}  # glsl/viewer_s
 ERROR_FULL_SCALE = 0.25  # RGB distance (0 .. 1) at the top of the heat map's ramp
 
 
-def sspr_projection(renderer: Renderer) -> moderngl.Texture:
-    """The SSPR projection buffer of the last frame: the one place that knows where it lives."""
-    return renderer.method("sspr").targets.projection
+def sspr_targets(renderer: Renderer) -> SSPRTargets:
+    """The SSPR's targets of the last frame, projection buffer and its layout: the one place that
+    knows where they live."""
+    return renderer.method("sspr").targets
 
 
 class Views:
@@ -34,9 +36,8 @@ class Views:
         self.ctx = ctx
         self.show_program = shaders.program(ctx, "viewer_quad.vert", "viewer_show.frag")
         self.show_program["error_full_scale"].value = ERROR_FULL_SCALE
-        self.hash_program = shaders.program(ctx, "viewer_quad.vert", "viewer_hash.frag")
         self.show_triangle = ctx.vertex_array(self.show_program, [])
-        self.hash_triangle = ctx.vertex_array(self.hash_program, [])
+        self.hash_triangles = {}  # per encoding and storage, each made on first use
         self.reference: moderngl.Texture | None = None  # the planar final image, made on first use
 
     def draw(self, renderer: Renderer, state: ViewerState, framebuffer: moderngl.Framebuffer, timer):
@@ -53,9 +54,7 @@ class Views:
         framebuffer.use()
         self.ctx.disable(moderngl.DEPTH_TEST | moderngl.BLEND)
         if view == "hash":
-            self.hash_program["viewport_size"].value = size
-            sspr_projection(renderer).use(0)
-            self.hash_triangle.render(moderngl.TRIANGLES, vertices=3)
+            self._draw_hash(sspr_targets(renderer), size)
             return
         image, other, show = {
             "final": (final, None, "image"),
@@ -70,3 +69,16 @@ class Views:
         self.show_program["show"].value = SHOW[show]
         self.show_program["viewport_size"].value = size
         self.show_triangle.render(moderngl.TRIANGLES, vertices=3)
+
+    def _draw_hash(self, targets: SSPRTargets, size: tuple[int, int]):
+        layout = targets.layout
+        if layout.variant not in self.hash_triangles:
+            program = shaders.program(self.ctx, "viewer_quad.vert", "viewer_hash.frag", layout.defines())
+            self.hash_triangles[layout.variant] = self.ctx.vertex_array(program, [])
+        triangle = self.hash_triangles[layout.variant]
+        triangle.program["viewport_size"].value = size
+        triangle.program["rt_size"].value = layout.size
+        targets.bind_projection()
+        # The SSPR passes wrote it with image or buffer atomics; this reads it with loads.
+        self.ctx.memory_barrier(moderngl.SHADER_IMAGE_ACCESS_BARRIER_BIT | moderngl.SHADER_STORAGE_BARRIER_BIT)
+        triangle.render(moderngl.TRIANGLES, vertices=3)

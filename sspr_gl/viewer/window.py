@@ -67,9 +67,10 @@ def run(state: ViewerState, size: tuple[int, int], frames: int | None = None,
 
 
 def _open_window(size: tuple[int, int], vsync: bool):
+    glfw.ERROR_REPORTING = "ignore"  # failures become one UserError below, with glfw's own reason
     if not glfw.init():
-        raise UserError("cannot open a window: glfw found no display (set DISPLAY, or run the "
-                        "viewer under xvfb-run -a)")
+        raise UserError(f"cannot open a window ({_glfw_reason()}): set DISPLAY, or run the viewer "
+                        "under xvfb-run -a")
     glfw.window_hint(glfw.CONTEXT_VERSION_MAJOR, GL_VERSION // 100)
     glfw.window_hint(glfw.CONTEXT_VERSION_MINOR, GL_VERSION // 10 % 10)
     glfw.window_hint(glfw.OPENGL_PROFILE, glfw.OPENGL_CORE_PROFILE)
@@ -78,7 +79,12 @@ def _open_window(size: tuple[int, int], vsync: bool):
     if not window:
         glfw.terminate()
         raise UserError(f"cannot open a window with an OpenGL {GL_VERSION // 100}.{GL_VERSION // 10 % 10} "
-                        "core context (install Mesa's GL drivers, or run ./setup.sh)")
+                        f"core context ({_glfw_reason()}): install Mesa's GL drivers, or run ./setup.sh")
     glfw.make_context_current(window)
     glfw.swap_interval(1 if vsync else 0)
     return window
+
+
+def _glfw_reason() -> str:
+    code, description = glfw.get_error()
+    return description.decode(errors="replace") if description else f"glfw error {code}"
