@@ -30,8 +30,12 @@ def test_every_shader_file_compiles(ctx, exact, ssbo):
     variant = {"GROUP_SIZE": 8, "ENCODING_EXACT": exact, "PROJECTION_SSBO": ssbo}  # unused ones are harmless
     for path in sorted(glsl.glob("*.comp")):
         shaders.compute_shader(ctx, path.name, variant).release()
-    for vertex in sorted(glsl.glob("*.vert")):
-        shaders.program(ctx, vertex.name, vertex.with_suffix(".frag").name).release()
+    for fragment in sorted(glsl.glob("*.frag")):
+        # A fragment shader pairs with the vertex shader of its name, or is a full-screen view
+        # drawn with the viewer's triangle.
+        vertex = fragment.with_suffix(".vert")
+        shaders.program(ctx, vertex.name if vertex.is_file() else "viewer_quad.vert", fragment.name,
+                        variant).release()
 
 
 def test_compile_error_names_the_source_files(ctx, monkeypatch, tmp_path):

@@ -2,6 +2,8 @@
 edits through the sliders' own path, resizes, the camera rig. Each frame is a whole viewer frame
 (imgui UI included) drawn into the viewer's canvas and read back."""
 
+import weakref
+
 import moderngl
 import numpy as np
 import pytest
@@ -19,6 +21,39 @@ from sspr_gl.viewer.camera_rig import CameraRig
 from sspr_gl.viewer.state import VIEWS, ViewerState
 
 SIZE = (800, 300)
+
+
+class GpuLedger:
+    """Every GPU object made through the context from now on, and whether it was released, also
+    after its Python object is gone: `unreleased()` counts what holds GPU memory, leaks included."""
+    CLASSES = (moderngl.Buffer, moderngl.Texture, moderngl.TextureArray, moderngl.Framebuffer,
+               moderngl.Renderbuffer, moderngl.Program, moderngl.ComputeShader, moderngl.VertexArray,
+               moderngl.Sampler)  # a Query has no release: moderngl frees it with its context
+
+    def __init__(self, ctx, monkeypatch):
+        self.alive = {}   # id -> [released]
+        self.gone = []    # [released] of collected objects
+        record_gpu_objects(ctx, monkeypatch, self._made)
+        for cls in self.CLASSES:
+            original = cls.release
+
+            def release(obj, _original=original):
+                if id(obj) in self.alive:
+                    self.alive[id(obj)][0] = True
+                _original(obj)
+            monkeypatch.setattr(cls, "release", release)
+
+    def _made(self, _, obj):
+        state = self.alive[id(obj)] = [False]
+        weakref.finalize(obj, self._collected, id(obj), state)
+
+    def _collected(self, key, state):
+        if self.alive.get(key) is state:
+            del self.alive[key]
+        self.gone.append(state)
+
+    def unreleased(self) -> int:
+        return sum(not released for released, in [*self.alive.values(), *self.gone])
 
 
 @pytest.fixture
@@ -169,15 +204,11 @@ def test_views_the_method_lacks_fall_back_to_the_final_image(viewer):
 
 
 def test_resizing_many_times_keeps_the_gpu_objects_constant(viewer, ctx, monkeypatch):
-    made = []
-    record_gpu_objects(ctx, monkeypatch, lambda _, obj: made.append(obj))
-
-    def live():
-        return sum(not isinstance(obj.mglo, moderngl.InvalidObject) for obj in made)
+    ledger = GpuLedger(ctx, monkeypatch)
     for view in ("hash", "error", "final"):  # every kind of target, made once
         viewer.state.set_view(view)
         draw(viewer, (320, 200))
-    first = live()
+    first = ledger.unreleased()
     rng = np.random.default_rng(1)
     for _ in range(25):
         viewer.state.set_view(rng.choice(["final", "error", "hash", "reflection"]))
@@ -185,8 +216,8 @@ def test_resizing_many_times_keeps_the_gpu_objects_constant(viewer, ctx, monkeyp
         draw(viewer, (int(rng.integers(64, 400)), int(rng.integers(48, 300))))
     viewer.state.set_view("final")
     draw(viewer, (320, 200))
-    assert len(made) > first  # the resizes did re-make targets...
-    assert live() == first    # ...and released every one they replaced
+    assert len(ledger.gone) + len(ledger.alive) > first  # the resizes did re-make targets...
+    assert ledger.unreleased() == first                   # ...and released every one they replaced
 
 
 def test_moving_the_follow_target_moves_the_plane_and_makes_no_gpu_object(viewer, ctx, monkeypatch):
@@ -262,3 +293,16 @@ def test_a_saved_preset_loads_back_parameters_and_camera(viewer, tmp_path):
     with pytest.raises(UserError):
         viewer.load_preset()
     assert state.params == saved_params
+
+
+def test_switching_scenes_releases_the_old_renderer(viewer, ctx, monkeypatch, renderers):
+    monkeypatch.setattr(ctx, "gc_mode", "auto")  # as the window sets it
+    ledger = GpuLedger(ctx, monkeypatch)
+    counts = []
+    for name in ("hall", "default", "hall", "default"):
+        viewer.switch_scene(name)
+        image = draw(viewer)
+        counts.append(ledger.unreleased())
+    assert counts[2:] == counts[:2]
+    truth = renderers("default").render(SIZE).final[..., :3]
+    np.testing.assert_array_equal(scene_part(image), scene_part(truth))  # nothing in use was collected

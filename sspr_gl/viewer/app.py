@@ -85,7 +85,7 @@ class Viewer:
 
     def switch_scene(self, name: str):
         self.state.switch_scene(name)
-        self.renderer = Renderer(self.ctx, self.state.scene)  # the old one's objects go at ctx.gc()
+        self.renderer = Renderer(self.ctx, self.state.scene)  # the old one's objects go as it is collected (window.py)
         self.message = f"scene {self.scene_name()}"
 
     def move_object(self, name: str, height: float):

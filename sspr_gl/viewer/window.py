@@ -29,7 +29,9 @@ def run(state: ViewerState, size: tuple[int, int], frames: int | None = None,
     `screenshot` (the last frame, UI included) if given."""
     window = _open_window(size, vsync=frames is None)
     ctx = moderngl.create_context(require=GL_VERSION)
-    ctx.gc_mode = "context_gc"  # a replaced Renderer's objects are released at ctx.gc() below
+    # A Renderer replaced by a scene switch releases its GPU objects as it is collected; targets
+    # replaced on a resize are released explicitly (remade), which "auto" then leaves alone.
+    ctx.gc_mode = "auto"
     imgui.create_context()
     implot.create_context()
     imgui.get_io().set_ini_filename("")  # no imgui.ini left in the working directory
@@ -54,13 +56,13 @@ def run(state: ViewerState, size: tuple[int, int], frames: int | None = None,
             canvas.use(0)
             present_triangle.render(moderngl.TRIANGLES, vertices=3)
             glfw.swap_buffers(window)
-            ctx.gc()
             drawn += 1
         if screenshot is not None:
             viewer.save_screenshot(screenshot)
     finally:
         imgui.backends.glfw_shutdown()
         viewer.release()
+        ctx.gc_mode = None  # what is collected after the context is gone must not call GL
         implot.destroy_context()
         imgui.destroy_context()
         glfw.terminate()
