@@ -11,6 +11,8 @@ import numpy as np
 import pytest
 from PIL import Image
 
+from sspr_gl.preset import write_preset
+from sspr_gl.viewer.camera_rig import CameraRig
 from sspr_gl.viewer.panel import PANEL_WIDTH
 
 APP = Path(__file__).resolve().parent.parent / "app.py"
@@ -29,20 +31,23 @@ def run_app(cwd, *args, display=True):
 
 
 def test_automated_run_draws_the_scene_and_the_panel(tmp_path, renderers):
+    renderer = renderers("default")
+    rig = CameraRig(renderer.scene.camera)
+    rig.orbit(60, -20)
+    write_preset(tmp_path / "view.toml", renderer.scene.params.replace(rt_scale=4), rig.camera)
     shot = tmp_path / "shot.png"
     done = run_app(tmp_path, "default", "--size", f"{SIZE[0]}x{SIZE[1]}", "--frames", "3",
-                   "--screenshot", str(shot), "--set", "rt_scale=4", "--set", "fade_vertical=0.1")
+                   "--screenshot", str(shot), "--preset", "view.toml", "--set", "fade_vertical=0.1")
     assert done.returncode == 0, done.stderr
     image = np.asarray(Image.open(shot).convert("RGB"), np.float32)[::-1] / 255.0  # GL order
     assert image.shape == (SIZE[1], SIZE[0], 3)
-    renderer = renderers("default")
     params = renderer.scene.params.replace(rt_scale=4, fade_vertical=0.1)
-    truth = renderer.render(SIZE, params).final[..., :3]
+    truth = renderer.render(SIZE, params, rig.camera).final[..., :3]
     default = renderer.render(SIZE).final[..., :3]
     scene = np.s_[:, PANEL_WIDTH + 1:]
     # The window's GLX llvmpipe and the tests' EGL llvmpipe are the same rasterizer.
     np.testing.assert_allclose(image[scene], truth[scene], atol=1.5 / 255)
-    assert np.abs(image[scene] - default[scene]).max() > 0.1  # the --set values took effect
+    assert np.abs(image[scene] - default[scene]).max() > 0.1  # the preset and --set took effect
     panel = np.s_[:, :PANEL_WIDTH]
     assert np.abs(image[panel] - truth[panel]).mean() > 0.05
     assert (image[panel].max(axis=-1) > 0.8).mean() > 0.01  # its text
