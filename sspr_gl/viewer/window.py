@@ -21,6 +21,7 @@ from ..gl import shaders
 from ..gl.context import GL_VERSION
 from .app import Viewer
 from .state import ViewerState
+from .views import SHOW
 
 
 def run(state: ViewerState, size: tuple[int, int], frames: int | None = None,
@@ -38,6 +39,7 @@ def run(state: ViewerState, size: tuple[int, int], frames: int | None = None,
     imgui.backends.glfw_init_for_opengl(ctypes.cast(window, ctypes.c_void_p).value, True)
     viewer = Viewer(ctx, state)
     present = shaders.program(ctx, "viewer_quad.vert", "viewer_show.frag")
+    present["show"].value = SHOW["image"]
     present_triangle = ctx.vertex_array(present, [])
     try:
         drawn = 0
