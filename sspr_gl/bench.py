@@ -84,12 +84,14 @@ def scaling_scene(subdivisions: int) -> Scene:
                  light=Light(direction=(-0.3, -1.0, -0.4)), floor=Floor(), objects=tuple(objects))
 
 
-def time_frames(renderer: Renderer, size, params, plan: Plan) -> dict[str, float]:
-    for _ in range(plan.warmup):
-        renderer.draw(size, params)
+def time_frames(renderer: Renderer, size, params, warmup: int, runs: int, camera=None) -> dict[str, float]:
+    """Median per-pass times of `runs` frames after `warmup` untimed ones; the reflection method's
+    share of them, and the whole frame's."""
+    for _ in range(warmup):
+        renderer.draw(size, params, camera)
     timer = timer_for(renderer.ctx)
-    for _ in range(plan.runs):
-        renderer.draw(size, params, timer=timer)
+    for _ in range(runs):
+        renderer.draw(size, params, camera, timer=timer)
     passes = timer.medians()
     return {
         "passes_ms": passes,
@@ -113,7 +115,7 @@ def run(ctx, plan: Plan) -> dict:
             for config in configs:
                 progress.set_postfix_str(f"{scene_name} {size[0]}x{size[1]} {config['label']}")
                 params = renderer.scene.params.replace(method=config["method"], **config["settings"])
-                times = time_frames(renderer, size, params, plan)
+                times = time_frames(renderer, size, params, plan.warmup, plan.runs)
                 frame = renderer.render(size, params, dump=True)
                 scores, _, _ = metrics.against_reference(renderer, frame)
                 results.append({"scene": scene_name, "size": list(size), **config, **times,
@@ -126,7 +128,7 @@ def run(ctx, plan: Plan) -> dict:
         size = min(plan.sizes, key=lambda s: s[0] * s[1])
         for config in scaling_configs:
             progress.set_postfix_str(f"{scene.triangle_count} triangles {config['label']}")
-            times = time_frames(renderer, size, scene.params.replace(method=config["method"]), plan)
+            times = time_frames(renderer, size, scene.params.replace(method=config["method"]), plan.warmup, plan.runs)
             triangle_scaling.append({"triangles": scene.triangle_count, "size": list(size),
                                      "label": config["label"], **times})
             progress.update()
@@ -135,7 +137,8 @@ def run(ctx, plan: Plan) -> dict:
     for size in plan.resolution_series:
         for config in scaling_configs:
             progress.set_postfix_str(f"{size[0]}x{size[1]} {config['label']}")
-            times = time_frames(renderer, size, renderer.scene.params.replace(method=config["method"]), plan)
+            times = time_frames(renderer, size, renderer.scene.params.replace(method=config["method"]),
+                                plan.warmup, plan.runs)
             pixels = size[0] * size[1]
             resolution_scaling.append({"scene": plan.scenes[0], "size": list(size), "pixels": pixels,
                                        "label": config["label"], **times,

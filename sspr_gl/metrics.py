@@ -148,8 +148,10 @@ def evaluate(frame: Frame, reference: Frame, floor: Floor) -> tuple[dict, np.nda
     main_depth = buffers["depth"]
     height, width = main_depth.shape
     floor_pixels = floor_mask(main_depth, view_proj, floor)
+    # The mirror depth is the reference's, so it unprojects through the reference's plane (sspr
+    # tune measures frames whose follow_offset differs from the reference's).
     available = available_mask(main_depth, reference.buffers["mirror_depth"], view_proj,
-                               view_proj @ mirror_matrix(frame.view.plane_y), frame.view.camera.position,
+                               view_proj @ mirror_matrix(reference.view.plane_y), frame.view.camera.position,
                                floor_pixels)
     filled = filled_mask(buffers["reflection"], (width, height))
     rmse_available, psnr_available = rmse_psnr(frame.final, reference.final, available)
