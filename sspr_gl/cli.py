@@ -6,6 +6,9 @@
     sspr bench [--scenes SCENE...] [--sizes WxH...] [--quick] [--runs N] [--gl-backend egl|osmesa]
                --out DIR
     sspr hardcases --out DIR [--gl-backend egl|osmesa]
+    sspr tune [SCENE] --out DIR [--size WxH] [--cameras N | --camera-file FILE]
+              [--budget-ms MS | --budget-fraction F] [--trials N] [--params a,b,...] [--seed N]
+              [--set name=value]... [--gl-backend egl|osmesa]
     sspr params
 
 Bad input of any kind (flags, scene files, parameters, a missing GL driver) ends with one line
@@ -22,7 +25,7 @@ import shlex
 import sys
 from pathlib import Path
 
-from . import bench, hardcases, metrics
+from . import bench, hardcases, metrics, tune
 from . import params as params_module
 from .errors import UserError
 from .frame import Frame, Renderer
@@ -133,6 +136,41 @@ def build_parser() -> argparse.ArgumentParser:
     _add_gl_backend(hard)
     hard.set_defaults(run=run_hardcases)
 
+    tuner = commands.add_parser(
+        "tune", help="search the SSPR parameters against the planar reference under a time budget",
+        description="Search the parameters (optuna TPE, seeded) for the lowest error of the final floor "
+                    "against the planar reference over several cameras, under a per-frame budget for the "
+                    "reflection; writes best.toml (a preset for sspr render --preset and the viewer), "
+                    "report.md, tuning.png and trials.json. Ctrl-C stops and writes the best so far.")
+    tuner.add_argument("scene", nargs="?", metavar="SCENE",
+                       help="a shipped scene's name or a path to a .toml file; default: default")
+    tuner.add_argument("--out", required=True, type=Path, metavar="DIR", help="output directory")
+    tuner.add_argument("--size", type=_size, default=(1280, 720), metavar="WxH",
+                       help="image size in pixels (default 1280x720)")
+    views = tuner.add_mutually_exclusive_group()
+    views.add_argument("--cameras", type=_positive_int, default=5, metavar="N",
+                       help="the scene's camera and N - 1 views around it (orbit, height and pitch, "
+                            "from --seed; default 5)")
+    views.add_argument("--camera-file", type=Path, metavar="FILE",
+                       help="a TOML file of [[cameras]] tables (position, target; up, fov_y, near, far "
+                            "default to the scene camera's)")
+    budget = tuner.add_mutually_exclusive_group()
+    budget.add_argument("--budget-ms", type=float, metavar="MS",
+                        help="settings whose reflection takes longer per frame are infeasible")
+    budget.add_argument("--budget-fraction", type=float, metavar="F",
+                        help="a budget relative to the machine: F times the scene pass's time, measured "
+                             "in the same run (e.g. 0.5)")
+    tuner.add_argument("--trials", type=_positive_int, default=100, metavar="N", help="trials (default 100)")
+    tuner.add_argument("--params", metavar="a,b,...",
+                       help="the parameters to search (default: " + ",".join(tune.DEFAULT_SEARCH) + ")")
+    tuner.add_argument("--seed", type=int, default=0, metavar="N",
+                       help="seeds the cameras and the sampler (default 0)")
+    tuner.add_argument("--set", action="append", default=[], metavar="name=value", dest="assignments",
+                       help="a starting parameter (repeatable); the truth is the planar reference with "
+                            "the starting floor parameters")
+    _add_gl_backend(tuner)
+    tuner.set_defaults(run=run_tune)
+
     listing = commands.add_parser("params", help="list the parameters, their defaults and ranges",
                                   description="Print the parameter table (Markdown).")
     listing.set_defaults(run=lambda args: print(params_module.markdown_table()))
@@ -200,6 +238,33 @@ def run_hardcases(args) -> None:
         ctx.release()
     write_outputs(args.out, hardcases.outputs(results, info, args.command_line))
     print(f"wrote report.md, results.json to {args.out}")
+
+
+def run_tune(args) -> None:
+    scene = load_scene(args.scene)
+    start = params_module.parse_assignments(args.assignments, scene.params, Path.cwd())
+    if start.method == "planar":
+        raise UserError("--set method=planar: the planar method is the reference itself; tune sspr or ssr")
+    scene.plane_height(start)
+    start.noise_texture_path()
+    for flag, value in (("--budget-ms", args.budget_ms), ("--budget-fraction", args.budget_fraction)):
+        if value is not None and not (math.isfinite(value) and value > 0):
+            raise UserError(f"{flag}: expected a positive number, got {value:g}")
+    search = tune.search_specs(None if args.params is None else [n.strip() for n in args.params.split(",")])
+    cameras = (tune.read_camera_file(args.camera_file, scene) if args.camera_file
+               else tune.sample_cameras(scene.camera, scene.floor.height, args.cameras, args.seed))
+    plan = tune.Plan(size=args.size, trials=args.trials, seed=args.seed, search=search,
+                     budget_ms=args.budget_ms, budget_fraction=args.budget_fraction)
+    ctx = create_headless_context(args.gl_backend)
+    try:
+        data = tune.run(ctx, scene, start, cameras, plan)
+    finally:
+        ctx.release()
+    write_outputs(args.out, tune.tune_outputs(data, args.command_line))
+    settings = data["settings"]
+    print(f"best error {settings['best']['error']:.5f} at {settings['best']['cost_ms']:.3f} ms "
+          f"(default {settings['default']['error']:.5f} at {settings['default']['cost_ms']:.3f} ms); "
+          f"wrote best.toml, report.md, tuning.png, trials.json to {args.out}")
 
 
 def render_record(scene, frame: Frame, ctx, timer) -> dict:

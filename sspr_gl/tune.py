@@ -1,0 +1,431 @@
+"""`sspr tune`: search the SSPR parameters against the planar reference, over many cameras, under
+a per-frame time budget.
+
+Reads: a scene, the starting parameters (the scene's, with `--set` on top), the cameras (sampled
+around the scene's camera, or a TOML list). Writes (through tune_outputs): best.toml (a preset,
+preset.py's format), report.md, tuning.png (error against cost, Pareto front marked) and
+trials.json (every trial's numbers, what the report and the plot are made from).
+
+The objective. For each camera, the truth is the planar reference (metrics.py's ground truth)
+rendered with the *starting* parameters: their floor look (noise texture and intensity, SSPR
+intensity, FinalColor) and their plane (follow_target, follow_offset). A trial's error is the
+RMSE of its final image against that truth over the whole floor (metrics.floor_mask), the mean
+over the cameras: the floor is what the user sees, so a fade or a stretch that hides a hole is
+rewarded where the hidden pixels come out closer to the mirror and punished where it smears.
+The truth does not follow the trial's floor parameters, unlike `sspr render --reference` (whose
+reference shares every parameter with the frame): against a reference with the trial's own
+sspr_intensity, 0 would give an error of exactly 0 (both floors bare), and against one with the
+trial's own follow_offset, a plane moved far down would too (both reflections gone). Against the
+fixed truth, lowering the SSPR intensity only wins where the reflection is wrong.
+
+What is cached and what is drawn per trial. The truth, the floor mask and the scene pass's depth
+depend on the camera and the starting parameters only, so they are rendered once per camera
+(the planar method ignores the SSPR-only parameters). Each trial renders its own frame per
+camera: every searched parameter changes the reflection or the floor pass.
+
+The cost. The reflection's per-frame time depends on the discrete choices (rt_scale and the other
+"choice" parameters) and hardly on the continuous ones (uniforms of the same dispatches), so it is
+measured once per combination of the searched choices, in this run, before the search: the
+median over a few frames per camera, with timing.timer_for's clock (bench.time_frames). A trial's
+cost is its combination's. So within a run the budget constraint is a fixed function of the
+parameters, and the same seed gives the same trials; between runs a combination within noise of
+the budget may change sides, which the report's cost table shows. A relative budget is a fraction
+of the scene pass's time measured with the same frames, so it means the same on any machine.
+
+The search: optuna's TPE sampler, seeded, with the budget as its constraint (cost - budget <= 0).
+The starting and the scene's parameters are its first two trials, so the best is never worse
+than either, and the report can compare them. Ctrl-C stops the search; the outputs are written
+from the trials finished so far.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import datetime
+import itertools
+import json
+import math
+import statistics
+import warnings
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+import optuna
+from matplotlib.figure import Figure
+from tqdm import tqdm
+
+from . import metrics
+from .bench import time_frames
+from .errors import UserError
+from .frame import Renderer
+from .gl.context import renderer_info
+from .params import SPECS, Params, Spec
+from .preset import preset_toml
+from .scene import Camera, Scene
+from .scene.loader import Table, read_camera, read_toml
+from .timing import timer_for
+
+# What the engines' users tune by eye: SSPRRender's RTScale, fades, LR stretch and FollowOffset,
+# and SSPR_Bump's noise and SSPR intensity.
+DEFAULT_SEARCH = ("rt_scale", "fade_vertical", "fade_horizontal", "lr_stretch_threshold",
+                  "lr_stretch_intensity", "follow_offset", "noise_intensity", "sspr_intensity")
+SEARCHABLE_KINDS = ("float", "int", "choice")
+
+# Sampled cameras: orbit about the target's vertical, height above the floor, and view pitch.
+ORBIT_DEGREES = 30.0
+HEIGHT_FACTORS = (0.6, 1.4)
+PITCH_DEGREES = 6.0
+
+COST_WARMUP_FRAMES = 2
+COST_TIMED_FRAMES = 5
+
+
+@dataclass(frozen=True)
+class Plan:
+    size: tuple[int, int]
+    trials: int
+    seed: int
+    search: tuple[Spec, ...]
+    budget_ms: float | None = None        # absolute, or
+    budget_fraction: float | None = None  # of the scene pass's time
+
+
+def search_specs(names: list[str] | None) -> tuple[Spec, ...]:
+    """The Specs of the parameters to search (`--params`), checked: every one a number or a
+    choice, and not `method` (the planar method is the truth itself)."""
+    names = list(DEFAULT_SEARCH if names is None else names)
+    if not names:
+        raise UserError("--params: name at least one parameter")
+    specs = []
+    for name in names:
+        spec = SPECS.get(name)
+        if spec is None:
+            raise UserError(f"--params: unknown parameter {name!r} (known: {', '.join(SPECS)})")
+        if name == "method":
+            raise UserError("--params: method cannot be tuned: the planar method is the reference itself")
+        if spec.kind not in SEARCHABLE_KINDS:
+            raise UserError(f"--params: {name} is a {spec.kind}; only numbers and choices can be tuned")
+        if spec in specs:
+            raise UserError(f"--params: {name} is named twice")
+        specs.append(spec)
+    return tuple(specs)
+
+
+def sample_cameras(camera: Camera, floor_height: float, count: int, seed: int) -> list[Camera]:
+    """The scene's camera and count - 1 views around it: orbited about the target's vertical,
+    raised or lowered, pitched; the same seed gives the same views."""
+    rng = np.random.default_rng(seed)
+    target = np.asarray(camera.target, float)
+    offset = np.asarray(camera.position, float) - target
+    cameras = [camera]
+    for _ in range(count - 1):
+        yaw = math.radians(rng.uniform(-ORBIT_DEGREES, ORBIT_DEGREES))
+        x = offset[0] * math.cos(yaw) + offset[2] * math.sin(yaw)
+        z = -offset[0] * math.sin(yaw) + offset[2] * math.cos(yaw)
+        height = floor_height + (camera.position[1] - floor_height) * rng.uniform(*HEIGHT_FACTORS)
+        position = (target[0] + x, height, target[2] + z)
+        distance = float(np.linalg.norm(target - position))
+        target_y = target[1] + math.tan(math.radians(rng.uniform(-PITCH_DEGREES, PITCH_DEGREES))) * distance
+        cameras.append(dataclasses.replace(camera, position=position, target=(target[0], target_y, target[2])))
+    return cameras
+
+
+def read_camera_file(path: Path, scene: Scene) -> list[Camera]:
+    """[[cameras]] tables, each with the scene file's [camera] keys; the keys a table leaves out
+    (up, fov_y, near, far) are the scene camera's."""
+    root = read_toml(path)
+    entries = root.take("cameras")
+    root.finish()
+    if not isinstance(entries, list) or not entries:
+        raise UserError(f"{path}: cameras: expected one or more [[cameras]] tables")
+    base = {"up": scene.camera.up, "fov_y": scene.camera.fov_y, "near": scene.camera.near, "far": scene.camera.far}
+    cameras = []
+    for index, entry in enumerate(entries):
+        where = f"{path}: cameras[{index}]"
+        if not isinstance(entry, dict):
+            raise UserError(f"{where}: expected a table")
+        cameras.append(read_camera(Table({**base, **entry}, where)))
+    return cameras
+
+
+@dataclass
+class View:
+    """One tuning camera and what every trial is measured against there."""
+    camera: Camera
+    truth: object          # the planar reference's Frame, with its buffers
+    floor: np.ndarray      # the floor mask: the pixels the error is taken over
+
+
+class Objective:
+    def __init__(self, renderer: Renderer, size, start: Params, cameras: list[Camera], search: tuple[Spec, ...]):
+        self.renderer = renderer
+        self.size = size
+        self.start = start
+        self.search = search
+        truth_params = start.replace(method="planar")
+        self.views = []
+        for index, camera in enumerate(cameras):
+            truth = renderer.render(size, truth_params, camera, dump=True)
+            floor = metrics.floor_mask(truth.buffers["depth"], truth.view.view_proj, renderer.scene.floor)
+            if not floor.any():
+                raise UserError(f"camera {index} (position {camera.position}) sees no floor")
+            self.views.append(View(camera, truth, floor))
+        self.costs: dict[tuple, list[float]] = {}  # choice values -> reflection ms per camera
+        self.scene_pass_ms: float | None = None
+
+    @property
+    def choice_specs(self) -> list[Spec]:
+        return [spec for spec in self.search if spec.kind == "choice"]
+
+    def choices_of(self, params: Params) -> tuple:
+        return tuple(getattr(params, spec.name) for spec in self.choice_specs)
+
+    def measure_costs(self, progress) -> None:
+        """The reflection's time per frame, per camera, for every combination of the searched
+        choices; and the scene pass's (their median) for a relative budget."""
+        scene_ms = []
+        for values in itertools.product(*(spec.choices for spec in self.choice_specs)):
+            params = self.start.replace(**dict(zip((spec.name for spec in self.choice_specs), values)))
+            per_camera = []
+            for view in self.views:
+                times = time_frames(self.renderer, self.size, params, COST_WARMUP_FRAMES, COST_TIMED_FRAMES,
+                                    view.camera)
+                per_camera.append(times["reflection_ms"])
+                scene_ms.append(times["passes_ms"]["scene"])
+            self.costs[values] = per_camera
+            progress.update()
+        self.scene_pass_ms = statistics.median(scene_ms)
+
+    def cost_ms(self, params: Params) -> float:
+        return statistics.fmean(self.costs[self.choices_of(params)])
+
+    def errors(self, params: Params) -> list[float]:
+        """RMSE of the final image against the truth over the floor, per camera."""
+        errors = []
+        for view in self.views:
+            frame = self.renderer.render(self.size, params, view.camera)
+            error, _ = metrics.rmse_psnr(frame.final, view.truth.final, view.floor)
+            errors.append(error)
+        return errors
+
+    def __call__(self, trial: optuna.Trial) -> float:
+        params = self.start.replace(**{spec.name: _suggest(trial, spec) for spec in self.search})
+        errors = self.errors(params)
+        trial.set_user_attr("errors", errors)
+        trial.set_user_attr("cost_ms", self.cost_ms(params))
+        return statistics.fmean(errors)
+
+    def evaluations(self, params: Params) -> list[dict]:
+        """Every metric (metrics.evaluate) of `params` against the truth, per camera."""
+        rows = []
+        for index, view in enumerate(self.views):
+            frame = self.renderer.render(self.size, params, view.camera, dump=True)
+            scores, _ = metrics.evaluate(frame, view.truth, self.renderer.scene.floor)
+            rows.append({**scores, "reflection_ms": self.costs[self.choices_of(params)][index]})
+        return rows
+
+
+def _suggest(trial: optuna.Trial, spec: Spec):
+    if spec.kind == "choice":
+        return trial.suggest_categorical(spec.name, spec.choices)
+    if spec.kind == "int":
+        return trial.suggest_int(spec.name, int(spec.low), int(spec.high))
+    return trial.suggest_float(spec.name, spec.low, spec.high)
+
+
+def run(ctx, scene: Scene, start: Params, cameras: list[Camera], plan: Plan) -> dict:
+    """Measure the costs, search, and gather what the outputs show."""
+    optuna.logging.set_verbosity(optuna.logging.WARNING)  # the progress bar says what each trial did
+    renderer = Renderer(ctx, scene)
+    objective = Objective(renderer, plan.size, start, cameras, plan.search)
+    combinations = math.prod(len(spec.choices) for spec in objective.choice_specs)
+    with tqdm(total=combinations, desc="sspr tune: costs", unit="setting", leave=False, disable=None) as progress:
+        objective.measure_costs(progress)
+    budget_ms = plan.budget_ms if plan.budget_fraction is None else plan.budget_fraction * objective.scene_pass_ms
+    cheapest = min(statistics.fmean(per_camera) for per_camera in objective.costs.values())
+    if budget_ms is not None and cheapest > budget_ms:
+        raise UserError(f"budget {budget_ms:.3g} ms per frame: even the cheapest setting takes {cheapest:.3g} ms")
+
+    # The defaults: the scene's own values of the searched parameters; the others stay as started.
+    default = start.replace(**dict(_searched(scene.params, plan.search)))
+    study = optuna.create_study(direction="minimize", sampler=_sampler(plan.seed, budget_ms))
+    for params in dict.fromkeys(_searched(p, plan.search) for p in (start, default)):
+        study.enqueue_trial(dict(params))
+    interrupted = False
+    with tqdm(total=plan.trials, desc="sspr tune", unit="trial", leave=False, disable=None) as progress:
+        def show(study, trial):
+            progress.update()
+            if _feasible(trial, budget_ms) and trial.state == optuna.trial.TrialState.COMPLETE:
+                progress.set_postfix_str(f"best error {study.best_value:.5f}")
+        try:
+            study.optimize(objective, n_trials=plan.trials, callbacks=[show])
+        except KeyboardInterrupt:
+            interrupted = True
+    trials = [t for t in study.trials if t.state == optuna.trial.TrialState.COMPLETE]
+    if not trials:
+        raise UserError("interrupted before the first trial finished: nothing written")
+    best_trial = min((t for t in trials if _feasible(t, budget_ms)), key=lambda t: (t.value, t.number))
+    best = start.replace(**best_trial.params)
+
+    return {
+        "date": datetime.datetime.now(datetime.UTC).isoformat(timespec="seconds"),
+        "scene": str(scene.path),
+        "size": list(plan.size),
+        "seed": plan.seed,
+        "device": renderer_info(ctx),
+        "clock": timer_for(ctx).clock,
+        "search": [spec.name for spec in plan.search],
+        "cameras": [_camera_record(camera) for camera in cameras],
+        "scene_pass_ms": objective.scene_pass_ms,
+        "budget_ms": budget_ms,
+        "budget_fraction": plan.budget_fraction,
+        "costs": [{"choices": dict(zip((s.name for s in objective.choice_specs), values)), "reflection_ms": ms}
+                  for values, ms in objective.costs.items()],
+        "trials": [{"number": t.number, "params": t.params, "error": t.value, "errors": t.user_attrs["errors"],
+                    "cost_ms": t.user_attrs["cost_ms"], "feasible": _feasible(t, budget_ms)} for t in trials],
+        "interrupted": interrupted,
+        "best_trial": best_trial.number,
+        "settings": {name: {"params": params.to_json(), "error": statistics.fmean(objective.errors(params)),
+                            "cost_ms": objective.cost_ms(params), "cameras": objective.evaluations(params)}
+                     for name, params in (("best", best), ("start", start), ("default", default))},
+        "preset": preset_toml(best, cameras[0]),
+    }
+
+
+def _sampler(seed: int, budget_ms: float | None) -> optuna.samplers.TPESampler:
+    constraints = None if budget_ms is None else (lambda trial: [trial.user_attrs["cost_ms"] - budget_ms])
+    with warnings.catch_warnings():  # constraints_func is marked experimental
+        warnings.simplefilter("ignore", optuna.exceptions.ExperimentalWarning)
+        return optuna.samplers.TPESampler(seed=seed, constraints_func=constraints)
+
+
+def _searched(params: Params, search) -> tuple:
+    return tuple((spec.name, getattr(params, spec.name)) for spec in search)
+
+
+def _feasible(trial, budget_ms: float | None) -> bool:
+    return budget_ms is None or trial.user_attrs.get("cost_ms", math.inf) <= budget_ms
+
+
+def _camera_record(camera: Camera) -> dict:
+    return {field.name: getattr(camera, field.name) for field in dataclasses.fields(Camera)}
+
+
+def pareto_front(points: list[tuple[float, float]]) -> list[int]:
+    """Indices of the (cost, error) points no other point beats on both, cheapest first."""
+    front, best_error = [], math.inf
+    for index in sorted(range(len(points)), key=lambda i: points[i]):
+        if points[index][1] < best_error:
+            front.append(index)
+            best_error = points[index][1]
+    return front
+
+
+def _number(value, digits=4) -> str:
+    return "-" if value is None else f"{value:.{digits}f}"
+
+
+def report_markdown(data: dict, command: str) -> str:
+    settings = data["settings"]
+    budget = "none" if data["budget_ms"] is None else f"{data['budget_ms']:.3f} ms per frame" + (
+        f" ({data['budget_fraction']:g} x the scene pass's {data['scene_pass_ms']:.3f} ms)"
+        if data["budget_fraction"] is not None else "")
+    lines = [
+        "# sspr tune",
+        "",
+        f"- Scene: {data['scene']} at {data['size'][0]}x{data['size'][1]}, {len(data['cameras'])} cameras, "
+        f"{len(data['trials'])} trials{' (interrupted)' if data['interrupted'] else ''}, seed {data['seed']}",
+        f"- Device: {data['device']['GL_RENDERER']} ({data['device']['GL_VERSION']}); clock: {data['clock']}",
+        f"- Budget: {budget}; scene pass {data['scene_pass_ms']:.3f} ms",
+        "- Error: RMSE of the final image over the whole floor against the planar reference made with the "
+        "starting parameters, mean over the cameras. Cost: the reflection's ms per frame for the setting's "
+        "discrete choices, measured once in this run (median of "
+        f"{COST_TIMED_FRAMES} frames per camera, mean over the cameras).",
+        f"- {data['date']}, `{command}`",
+        "",
+        "## Settings",
+        "",
+        "| parameter | best | start | default |",
+        "|---|---|---|---|",
+    ]
+    for name in data["search"]:
+        values = [settings[key]["params"][name] for key in ("best", "start", "default")]
+        lines.append(f"| `{name}` | " + " | ".join(_value(v) for v in values) + " |")
+    lines.append("| **error** | " + " | ".join(_number(settings[key]["error"], 5) for key in ("best", "start", "default"))
+                 + " |")
+    lines.append("| **reflection ms** | " + " | ".join(_number(settings[key]["cost_ms"], 3)
+                                                     for key in ("best", "start", "default")) + " |")
+    lines += ["", "## Per camera", "",
+              "RMSE floor (the objective), RMSE on the available pixels, coverage of the available pixels, "
+              "FLIP, reflection ms.", "",
+              "| camera | position | target | setting | RMSE floor | RMSE avail | coverage | FLIP | ms |",
+              "|---:|---|---|---|---:|---:|---:|---:|---:|"]
+    for index, camera in enumerate(data["cameras"]):
+        for key in ("best", "start", "default"):
+            row = settings[key]["cameras"][index]
+            lines.append(f"| {index} | {_vector(camera['position'])} | {_vector(camera['target'])} | {key} | "
+                         f"{_number(row['rmse_floor'], 5)} | {_number(row['rmse_available'], 5)} | "
+                         f"{_number(row['coverage'], 3)} | {_number(row['flip'], 4)} | "
+                         f"{_number(row['reflection_ms'], 3)} |")
+    lines += ["", "## Cost of each discrete setting", "", "| setting | reflection ms (mean of cameras) |",
+              "|---|---:|"]
+    for cost in data["costs"]:
+        label = " ".join(f"{k}={v}" for k, v in cost["choices"].items()) or "(no choice searched)"
+        lines.append(f"| {label} | {statistics.fmean(cost['reflection_ms']):.3f} |")
+    lines += ["", "![error against cost](tuning.png)", ""]
+    return "\n".join(lines)
+
+
+def _value(value) -> str:
+    if isinstance(value, float):
+        return f"{value:.4g}"
+    return "none" if value is None else str(value)
+
+
+def _vector(values) -> str:
+    return ", ".join(f"{v:.2f}" for v in values)
+
+
+def plot_tuning(data: dict, path: Path) -> None:
+    """Error against cost for every trial; the Pareto front, the budget and the three settings marked."""
+    figure = Figure(figsize=(7.5, 4.8))
+    axes = figure.subplots()
+    trials = data["trials"]
+    for feasible, style in ((True, {"color": "C0", "label": "trial"}),
+                            (False, {"color": "0.6", "marker": "x", "label": "trial over budget"})):
+        chosen = [t for t in trials if t["feasible"] == feasible]
+        if chosen:
+            axes.scatter([t["cost_ms"] for t in chosen], [t["error"] for t in chosen], s=18, alpha=0.7, **style)
+    points = [(t["cost_ms"], t["error"]) for t in trials]
+    front = [points[i] for i in pareto_front(points)]
+    axes.step([p[0] for p in front], [p[1] for p in front], where="post", color="C3", linewidth=1.2)
+    axes.scatter([p[0] for p in front], [p[1] for p in front], s=45, facecolor="none", edgecolor="C3",
+                 linewidth=1.2, label="Pareto front")
+    for key, marker, color in (("start", "s", "C1"), ("default", "D", "C2"), ("best", "*", "C3")):
+        setting = data["settings"][key]
+        axes.scatter(setting["cost_ms"], setting["error"], marker=marker, s=120 if key == "best" else 60,
+                     color=color, edgecolor="black", linewidth=0.6, zorder=5, label=key)
+    if data["budget_ms"] is not None:
+        axes.axvline(data["budget_ms"], color="black", linestyle="--", linewidth=1, label="budget")
+    axes.set_yscale("log")
+    axes.set_xlabel("reflection ms per frame")
+    axes.set_ylabel("error: RMSE over the floor, mean of cameras (log)")
+    axes.grid(True, which="both", alpha=0.3)
+    axes.legend(fontsize=8)
+    axes.set_title(f"sspr tune {Path(data['scene']).stem} {data['size'][0]}x{data['size'][1]}: "
+                   f"{len(trials)} trials, {len(data['cameras'])} cameras\n{data['device']['GL_RENDERER']}",
+                   fontsize=8)
+    figure.tight_layout()
+    figure.savefig(path, format="png", dpi=100)
+
+
+def tune_outputs(data: dict, command: str) -> dict:
+    """The tuner's files, as output.write_outputs takes them."""
+    record = {key: value for key, value in data.items() if key != "preset"}
+    return {
+        "best.toml": lambda path: path.write_text(data["preset"], encoding="utf-8"),
+        "report.md": lambda path: path.write_text(report_markdown(data, command)),
+        "tuning.png": lambda path: plot_tuning(data, path),
+        "trials.json": lambda path: path.write_text(json.dumps(record, indent=2) + "\n"),
+    }
