@@ -32,7 +32,8 @@ parameters, and the same seed gives the same trials; between runs a combination 
 the budget may change sides, which the report's cost table shows. A relative budget is a fraction
 of the scene pass's time measured with the same frames, so it means the same on any machine.
 
-The search: optuna's TPE sampler, seeded, with the budget as its constraint (cost - budget <= 0).
+The search: optuna's TPE sampler, seeded, with the budget as each trial's constraint
+(cost - budget <= 0: c-TPE learns from the infeasible trials too).
 The starting and the scene's parameters are its first two trials, so the best is never worse
 than either, and the report can compare them. Ctrl-C stops the search; the outputs are written
 from the trials finished so far.
@@ -46,7 +47,6 @@ import itertools
 import json
 import math
 import statistics
-import warnings
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -173,6 +173,7 @@ class Objective:
             self.views.append(View(camera, truth, floor))
         self.costs: dict[tuple, list[float]] = {}  # choice values -> reflection ms per camera
         self.scene_pass_ms: float | None = None
+        self.budget_ms: float | None = None
 
     @property
     def choice_specs(self) -> list[Spec]:
@@ -212,8 +213,11 @@ class Objective:
     def __call__(self, trial: optuna.Trial) -> float:
         params = self.start.replace(**{spec.name: _suggest(trial, spec) for spec in self.search})
         errors = self.errors(params)
+        cost_ms = self.cost_ms(params)
         trial.set_user_attr("errors", errors)
-        trial.set_user_attr("cost_ms", self.cost_ms(params))
+        trial.set_user_attr("cost_ms", cost_ms)
+        if self.budget_ms is not None:
+            trial.set_constraint("budget", cost_ms - self.budget_ms)  # feasible where <= 0
         return statistics.fmean(errors)
 
     def evaluations(self, params: Params) -> list[dict]:
@@ -242,14 +246,15 @@ def run(ctx, scene: Scene, start: Params, cameras: list[Camera], plan: Plan) -> 
     combinations = math.prod(len(spec.choices) for spec in objective.choice_specs)
     with tqdm(total=combinations, desc="sspr tune: costs", unit="setting", leave=False, disable=None) as progress:
         objective.measure_costs(progress)
-    budget_ms = plan.budget_ms if plan.budget_fraction is None else plan.budget_fraction * objective.scene_pass_ms
+    budget_ms = objective.budget_ms = (plan.budget_ms if plan.budget_fraction is None
+                                       else plan.budget_fraction * objective.scene_pass_ms)
     cheapest = min(statistics.fmean(per_camera) for per_camera in objective.costs.values())
     if budget_ms is not None and cheapest > budget_ms:
         raise UserError(f"budget {budget_ms:.3g} ms per frame: even the cheapest setting takes {cheapest:.3g} ms")
 
     # The defaults: the scene's own values of the searched parameters; the others stay as started.
     default = start.replace(**dict(_searched(scene.params, plan.search)))
-    study = optuna.create_study(direction="minimize", sampler=_sampler(plan.seed, budget_ms))
+    study = optuna.create_study(direction="minimize", sampler=optuna.samplers.TPESampler(seed=plan.seed))
     for params in dict.fromkeys(_searched(p, plan.search) for p in (start, default)):
         study.enqueue_trial(dict(params))
     interrupted = False
@@ -291,13 +296,6 @@ def run(ctx, scene: Scene, start: Params, cameras: list[Camera], plan: Plan) -> 
                      for name, params in (("best", best), ("start", start), ("default", default))},
         "preset": preset_toml(best, cameras[0]),
     }
-
-
-def _sampler(seed: int, budget_ms: float | None) -> optuna.samplers.TPESampler:
-    constraints = None if budget_ms is None else (lambda trial: [trial.user_attrs["cost_ms"] - budget_ms])
-    with warnings.catch_warnings():  # constraints_func is marked experimental
-        warnings.simplefilter("ignore", optuna.exceptions.ExperimentalWarning)
-        return optuna.samplers.TPESampler(seed=seed, constraints_func=constraints)
 
 
 def _searched(params: Params, search) -> tuple:

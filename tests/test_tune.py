@@ -1,0 +1,186 @@
+"""`sspr tune` on a tiny size and few trials: from deliberately bad parameters it ends better than
+it started and than the defaults, the same seed gives the same result, its preset renders
+through `sspr render` to the error it reported; the budget, Ctrl-C, the cameras and bad input."""
+
+import json
+
+import numpy as np
+import pytest
+from PIL import Image
+
+from sspr_gl import metrics, tune
+from sspr_gl.errors import UserError
+from sspr_gl.frame import Renderer
+from sspr_gl.output import write_outputs
+from sspr_gl.scene import load_scene
+from test_cli import run_in_process, run_sspr
+
+SIZE = (160, 90)
+# Fades off and the strongest LR stretch from the screen centre out: the stretch smears the
+# reflection sideways over the whole floor, and the top edge cuts it hard.
+BAD_START = {"fade_vertical": 0.0, "fade_horizontal": 0.0, "lr_stretch_intensity": 8.0, "lr_stretch_threshold": 0.0}
+SSPR_ONLY = "rt_scale,fade_vertical,fade_horizontal,lr_stretch_threshold,lr_stretch_intensity"
+
+
+def tune_cli(out, *extra):
+    sets = [arg for name, value in BAD_START.items() for arg in ("--set", f"{name}={value}")]
+    return run_sspr("tune", "--size", "160x90", "--cameras", "3", "--trials", "12", "--seed", "1",
+                    "--params", SSPR_ONLY, *sets, "--out", out, *extra)
+
+
+def test_tuning_from_bad_parameters_beats_start_and_defaults_reproducibly_and_its_preset_renders_its_error(tmp_path):
+    first, second = tmp_path / "first", tmp_path / "second"
+    for out in (first, second):
+        result = tune_cli(out)
+        assert result.returncode == 0, result.stderr
+    assert sorted(p.name for p in first.iterdir()) == ["best.toml", "report.md", "trials.json", "tuning.png"]
+
+    data = json.loads((first / "trials.json").read_text())
+    settings = data["settings"]
+    assert settings["start"]["params"]["lr_stretch_intensity"] == 8.0
+    assert settings["default"]["params"]["lr_stretch_intensity"] == 4.0  # the scene's (params.py's) value
+    assert settings["best"]["error"] < settings["default"]["error"] < settings["start"]["error"]
+    assert data["best_trial"] >= 2  # found by the search, not one of the two settings it starts from
+    assert settings["best"]["error"] == min(t["error"] for t in data["trials"])
+    assert len(data["trials"]) == 12 and len(data["cameras"]) == 3
+
+    again = json.loads((second / "trials.json").read_text())
+    assert [(t["params"], t["errors"]) for t in again["trials"]] == [(t["params"], t["errors"]) for t in data["trials"]]
+    assert (second / "best.toml").read_text() == (first / "best.toml").read_text()
+
+    # Only SSPR parameters were searched, so `sspr render --reference`'s reference (which shares
+    # every parameter with the frame) is the tuner's truth, and the preset's camera is camera 0.
+    rendered = tmp_path / "rendered"
+    result = run_sspr("render", "--preset", first / "best.toml", "--size", "160x90", "--reference", "--out", rendered)
+    assert result.returncode == 0, result.stderr
+    record = json.loads((rendered / "render.json").read_text())
+    assert record["params"] == settings["best"]["params"]
+    assert record["camera"]["position"] == data["cameras"][0]["position"]
+    assert record["metrics"]["rmse_floor"] == settings["best"]["cameras"][0]["rmse_floor"]
+    assert record["metrics"]["rmse_floor"] == data["trials"][data["best_trial"]]["errors"][0]
+
+    report = (first / "report.md").read_text()
+    for index in range(3):
+        for setting in ("best", "start", "default"):
+            assert f"| {index} | " in report and f" | {setting} | " in report
+    assert f"{settings['best']['error']:.5f}" in report
+    with Image.open(first / "tuning.png") as plot:
+        assert plot.size[0] >= 600
+
+
+def test_the_truth_keeps_the_starting_floor_look_so_hiding_the_reflection_does_not_win(ctx):
+    scene = load_scene("default")
+    renderer = Renderer(ctx, scene)
+    cameras = tune.sample_cameras(scene.camera, scene.floor.height, 2, seed=0)
+    objective = tune.Objective(renderer, SIZE, scene.params, cameras, tune.search_specs(None))
+    default = np.mean(objective.errors(scene.params))
+    for hidden in ({"sspr_intensity": 0.0}, {"follow_offset": -8.0}):
+        params = scene.params.replace(**hidden)
+        # Against a reference that shares these parameters the floors agree exactly ...
+        same_look, _, _ = metrics.against_reference(renderer, renderer.render(SIZE, params, cameras[0], dump=True))
+        assert same_look["rmse_floor"] == 0.0
+        # ... against the truth the bare floor is far worse than the default reflection.
+        assert np.mean(objective.errors(params)) > 1.2 * default
+
+
+def fixed_costs(monkeypatch, ms_by_rt_scale, scene_pass_ms):
+    """A cost table in place of the measured one, so that the budget's outcome is exact."""
+    def measure(self, progress):
+        self.costs = {(rt_scale,): [ms] * len(self.views) for rt_scale, ms in ms_by_rt_scale.items()}
+        self.scene_pass_ms = scene_pass_ms
+    monkeypatch.setattr(tune.Objective, "measure_costs", measure)
+
+
+def small_plan(**changes):
+    plan = {"size": SIZE, "trials": 10, "seed": 3, "search": tune.search_specs(SSPR_ONLY.split(","))}
+    return tune.Plan(**{**plan, **changes})
+
+
+def test_a_relative_budget_makes_slower_settings_infeasible(ctx, monkeypatch):
+    fixed_costs(monkeypatch, {1: 4.0, 2: 2.0, 4: 1.0, 8: 0.5}, scene_pass_ms=2.0)
+    scene = load_scene("default")
+    cameras = tune.sample_cameras(scene.camera, scene.floor.height, 2, seed=0)
+    data = tune.run(ctx, scene, scene.params.replace(**BAD_START), cameras, small_plan(budget_fraction=0.75))
+    assert data["budget_ms"] == 1.5
+    assert data["settings"]["best"]["params"]["rt_scale"] in (4, 8)
+    assert all(t["feasible"] == (t["params"]["rt_scale"] >= 4) for t in data["trials"])
+    assert not data["trials"][1]["feasible"]  # the defaults' rt_scale 2 is over the budget
+    best = data["trials"][data["best_trial"]]
+    assert best["error"] == min(t["error"] for t in data["trials"] if t["feasible"])
+
+    with pytest.raises(UserError, match="even the cheapest setting takes 0.5 ms"):
+        tune.run(ctx, scene, scene.params, cameras, small_plan(budget_ms=0.25))
+
+
+def test_ctrl_c_stops_the_search_and_keeps_the_best_so_far(ctx, monkeypatch, tmp_path):
+    calls = []
+    evaluate = tune.Objective.__call__
+
+    def interrupted_at_the_fifth(self, trial):
+        calls.append(trial.number)
+        if len(calls) == 5:
+            raise KeyboardInterrupt
+        return evaluate(self, trial)
+    monkeypatch.setattr(tune.Objective, "__call__", interrupted_at_the_fifth)
+    scene = load_scene("default")
+    cameras = tune.sample_cameras(scene.camera, scene.floor.height, 2, seed=0)
+    data = tune.run(ctx, scene, scene.params.replace(**BAD_START), cameras, small_plan(trials=50))
+    assert data["interrupted"] and [t["number"] for t in data["trials"]] == [0, 1, 2, 3]
+    assert data["settings"]["best"]["error"] == min(t["error"] for t in data["trials"])
+    write_outputs(tmp_path, tune.tune_outputs(data, "sspr tune"))
+    assert "(interrupted)" in (tmp_path / "report.md").read_text()
+
+
+def test_sampled_cameras_are_seeded_around_the_scene_camera_and_above_the_floor():
+    scene = load_scene("default")
+    cameras = tune.sample_cameras(scene.camera, scene.floor.height, 6, seed=4)
+    assert cameras[0] == scene.camera
+    assert cameras == tune.sample_cameras(scene.camera, scene.floor.height, 6, seed=4)
+    assert cameras != tune.sample_cameras(scene.camera, scene.floor.height, 6, seed=5)
+    radius = np.linalg.norm(np.subtract(scene.camera.position, scene.camera.target)[[0, 2]])
+    for camera in cameras[1:]:
+        assert camera.position[1] > scene.floor.height
+        offset = np.subtract(camera.position, scene.camera.target)
+        assert np.linalg.norm(offset[[0, 2]]) == pytest.approx(radius)  # an orbit: same distance in xz
+        assert camera.fov_y == scene.camera.fov_y
+
+
+def test_a_camera_file_lists_views_that_default_to_the_scene_camera(write_scene):
+    path = write_scene("""
+        [[cameras]]
+        position = [1.0, 2.0, 5.0]
+        target = [0.0, 0.5, 0.0]
+
+        [[cameras]]
+        position = [-2.0, 1.0, 4.0]
+        target = [0.0, 0.5, 0.0]
+        fov_y = 35.0
+    """, "cameras.toml")
+    scene = load_scene("default")
+    first, second = tune.read_camera_file(path, scene)
+    assert first.position == (1.0, 2.0, 5.0) and first.fov_y == scene.camera.fov_y and first.far == scene.camera.far
+    assert second.fov_y == 35.0
+
+
+BAD_TUNE_INPUT = {
+    "unknown parameter": (["--params", "rt_scale,bloom"], "unknown parameter 'bloom'"),
+    "method": (["--params", "method"], "method cannot be tuned"),
+    "not a number": (["--params", "noise_texture"], "only numbers and choices"),
+    "zero budget": (["--budget-ms", "0"], "--budget-ms: expected a positive number"),
+    "negative fraction": (["--budget-fraction", "-0.5"], "--budget-fraction: expected a positive number"),
+    "planar start": (["--set", "method=planar"], "the planar method is the reference itself"),
+    "camera file": (["--camera-file", "CAMERAS"], "cameras[0]: missing key 'target'"),
+}
+
+
+@pytest.mark.parametrize("case", BAD_TUNE_INPUT)
+def test_bad_tune_input_exits_2_with_one_message_and_writes_nothing(tmp_path, case):
+    flags, fragment = BAD_TUNE_INPUT[case]
+    cameras = tmp_path / "cameras.toml"
+    cameras.write_text("[[cameras]]\nposition = [0.0, 2.0, 5.0]\n")
+    flags = [str(cameras) if flag == "CAMERAS" else flag for flag in flags]
+    out = tmp_path / "out"
+    code, stderr = run_in_process(["tune", *flags, "--size", "32x24", "--trials", "2", "--out", str(out)])
+    assert code == 2
+    assert stderr.count("\n") == 1 and fragment in stderr
+    assert not out.exists()
