@@ -40,6 +40,8 @@ class Spec:
     low: float | None = None
     high: float | None = None
     choices: tuple = ()
+    # Where the valid range is mostly not worth searching: the part of it `sspr tune` searches.
+    tune_range: tuple[float, float] | None = None
 
     def range_text(self) -> str:
         if self.kind == "choice":
@@ -53,9 +55,9 @@ class Spec:
         return "a shipped name or an image path"
 
 
-def _param(group, kind, default, doc, low=None, high=None, choices=()):
+def _param(group, kind, default, doc, low=None, high=None, choices=(), tune_range=None):
     # The Spec is completed with its name by the loop after the class.
-    return field(default=default, metadata={"spec": (group, kind, default, doc, low, high, choices)})
+    return field(default=default, metadata={"spec": (group, kind, default, doc, low, high, choices, tune_range)})
 
 
 @dataclass(frozen=True)
@@ -83,7 +85,10 @@ class Params:
     follow_offset: float = _param(
         RENDER, "float", 0.0,
         "Added to the plane height (FollowOffset). Raise it a little when the plane sits under the "
-        "surface it should reflect in.", -10.0, 10.0)
+        "surface it should reflect in.", -10.0, 10.0,
+        # Half a unit (the shipped objects are about one tall) moves every reflection off the object
+        # it belongs to; beyond it the error is flat, and the whole range would leave a tuner there.
+        tune_range=(-0.5, 0.5))
     lr_stretch_threshold: float = _param(
         RENDER, "float", 0.7,
         "Screen LR Stretch Threshold: distance from the screen centre (0 = centre, 1 = left/right "
@@ -251,6 +256,7 @@ def markdown_table() -> str:
     for spec in SPECS.values():
         default = "none" if spec.default is None else (
             ",".join(f"{v:g}" for v in spec.default) if spec.kind == "color" else f"{spec.default}")
-        rows.append(f"| `{spec.name}` | `[{spec.group}]` | `{default}` | {spec.range_text()} | {spec.doc} |")
+        tuned = f" (sspr tune: {spec.tune_range[0]:g} .. {spec.tune_range[1]:g})" if spec.tune_range else ""
+        rows.append(f"| `{spec.name}` | `[{spec.group}]` | `{default}` | {spec.range_text()}{tuned} | {spec.doc} |")
     return "\n".join(rows)
 

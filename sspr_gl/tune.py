@@ -33,9 +33,11 @@ the budget may change sides, which the report's cost table shows. A relative bud
 of the scene pass's time measured with the same frames, so it means the same on any machine.
 
 The search: optuna's TPE sampler, seeded, with the budget as each trial's constraint
-(cost - budget <= 0: c-TPE learns from the infeasible trials too).
-The starting and the scene's parameters are its first two trials, so the best is never worse
-than either, and the report can compare them. Ctrl-C stops the search; the outputs are written
+(cost - budget <= 0: c-TPE learns from the infeasible trials too). Floats are searched over
+their Spec's range, or its tune_range where the valid range is mostly flat error (follow_offset).
+The starting and the scene's parameters are its first two trials (with their discrete choices
+moved within the budget where they are over it), so the best is never worse than either, and
+the search starts from settings that work. Ctrl-C stops the search; the outputs are written
 from the trials finished so far.
 """
 
@@ -67,8 +69,8 @@ from .scene.loader import Table, read_camera, read_toml
 from .timing import timer_for
 
 # What the engines' users tune by eye: SSPRRender's RTScale, fades, LR stretch and FollowOffset,
-# and SSPR_Bump's noise and SSPR intensity.
-DEFAULT_SEARCH = ("rt_scale", "fade_vertical", "fade_horizontal", "lr_stretch_threshold",
+# and SSPR_Bump's noise and SSPR intensity; and this project's choices of how Project works.
+DEFAULT_SEARCH = ("rt_scale", "encoding", "projection_buffer", "fade_vertical", "fade_horizontal", "lr_stretch_threshold",
                   "lr_stretch_intensity", "follow_offset", "noise_intensity", "sspr_intensity")
 SEARCHABLE_KINDS = ("float", "int", "choice")
 
@@ -201,6 +203,16 @@ class Objective:
     def cost_ms(self, params: Params) -> float:
         return statistics.fmean(self.costs[self.choices_of(params)])
 
+    def within_budget(self, params: Params) -> Params:
+        """`params`, with its choices moved to the dearest combination within the budget where its
+        own is over it: a feasible warm start near the settings the user knows."""
+        if self.budget_ms is None or self.cost_ms(params) <= self.budget_ms:
+            return params
+        feasible = [values for values, per_camera in self.costs.items()
+                    if statistics.fmean(per_camera) <= self.budget_ms]
+        values = max(feasible, key=lambda values: statistics.fmean(self.costs[values]))
+        return params.replace(**dict(zip((spec.name for spec in self.choice_specs), values)))
+
     def errors(self, params: Params) -> list[float]:
         """RMSE of the final image against the truth over the floor, per camera."""
         errors = []
@@ -235,7 +247,7 @@ def _suggest(trial: optuna.Trial, spec: Spec):
         return trial.suggest_categorical(spec.name, spec.choices)
     if spec.kind == "int":
         return trial.suggest_int(spec.name, int(spec.low), int(spec.high))
-    return trial.suggest_float(spec.name, spec.low, spec.high)
+    return trial.suggest_float(spec.name, *(spec.tune_range or (spec.low, spec.high)))
 
 
 def run(ctx, scene: Scene, start: Params, cameras: list[Camera], plan: Plan) -> dict:
@@ -255,7 +267,7 @@ def run(ctx, scene: Scene, start: Params, cameras: list[Camera], plan: Plan) -> 
     # The defaults: the scene's own values of the searched parameters; the others stay as started.
     default = start.replace(**dict(_searched(scene.params, plan.search)))
     study = optuna.create_study(direction="minimize", sampler=optuna.samplers.TPESampler(seed=plan.seed))
-    for params in dict.fromkeys(_searched(p, plan.search) for p in (start, default)):
+    for params in dict.fromkeys(_searched(objective.within_budget(p), plan.search) for p in (start, default)):
         study.enqueue_trial(dict(params))
     interrupted = False
     with tqdm(total=plan.trials, desc="sspr tune", unit="trial", leave=False, disable=None) as progress:
@@ -292,7 +304,9 @@ def run(ctx, scene: Scene, start: Params, cameras: list[Camera], plan: Plan) -> 
         "interrupted": interrupted,
         "best_trial": best_trial.number,
         "settings": {name: {"params": params.to_json(), "error": statistics.fmean(objective.errors(params)),
-                            "cost_ms": objective.cost_ms(params), "cameras": objective.evaluations(params)}
+                            "cost_ms": objective.cost_ms(params),
+                            "within_budget": budget_ms is None or objective.cost_ms(params) <= budget_ms,
+                            "cameras": objective.evaluations(params)}
                      for name, params in (("best", best), ("start", start), ("default", default))},
         "preset": preset_toml(best, cameras[0]),
     }
@@ -354,6 +368,9 @@ def report_markdown(data: dict, command: str) -> str:
                  + " |")
     lines.append("| **reflection ms** | " + " | ".join(_number(settings[key]["cost_ms"], 3)
                                                      for key in ("best", "start", "default")) + " |")
+    if data["budget_ms"] is not None:
+        lines.append("| **within budget** | " + " | ".join("yes" if settings[key]["within_budget"] else "no"
+                                                         for key in ("best", "start", "default")) + " |")
     lines += ["", "## Per camera", "",
               "RMSE floor (the objective), RMSE on the available pixels, coverage of the available pixels, "
               "FLIP, reflection ms.", "",

@@ -104,7 +104,9 @@ def test_a_relative_budget_makes_slower_settings_infeasible(ctx, monkeypatch):
     assert data["budget_ms"] == 1.5
     assert data["settings"]["best"]["params"]["rt_scale"] in (4, 8)
     assert all(t["feasible"] == (t["params"]["rt_scale"] >= 4) for t in data["trials"])
-    assert not data["trials"][1]["feasible"]  # the defaults' rt_scale 2 is over the budget
+    # The start and the defaults (rt_scale 2, over the budget) begin the search at rt_scale 4.
+    assert [data["trials"][n]["params"]["rt_scale"] for n in (0, 1)] == [4, 4]
+    assert not data["settings"]["default"]["within_budget"]
     best = data["trials"][data["best_trial"]]
     assert best["error"] == min(t["error"] for t in data["trials"] if t["feasible"])
 
