@@ -55,6 +55,7 @@ from pathlib import Path
 import numpy as np
 import optuna
 from matplotlib.figure import Figure
+from matplotlib.ticker import NullFormatter
 from tqdm import tqdm
 
 from . import metrics
@@ -423,8 +424,10 @@ def plot_tuning(data: dict, path: Path) -> None:
                      color=color, edgecolor="black", linewidth=0.6, zorder=5, label=key)
     if data["budget_ms"] is not None:
         axes.axvline(data["budget_ms"], color="black", linestyle="--", linewidth=1, label="budget")
+    axes.set_xscale("log")
     axes.set_yscale("log")
-    axes.set_xlabel("reflection ms per frame")
+    axes.xaxis.set_minor_formatter(NullFormatter())
+    axes.set_xlabel("reflection ms per frame (log)")
     axes.set_ylabel("error: RMSE over the floor, mean of cameras (log)")
     axes.grid(True, which="both", alpha=0.3)
     axes.legend(fontsize=8)
