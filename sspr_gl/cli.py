@@ -262,6 +262,8 @@ def run_tune(args) -> None:
         ctx.release()
     write_outputs(args.out, tune.tune_outputs(data, args.command_line))
     settings = data["settings"]
+    if data["interrupted"]:
+        print(f"interrupted after {len(data['trials'])} trials")
     print(f"best error {settings['best']['error']:.5f} at {settings['best']['cost_ms']:.3f} ms "
           f"(default {settings['default']['error']:.5f} at {settings['default']['cost_ms']:.3f} ms); "
           f"wrote best.toml, report.md, tuning.png, trials.json to {args.out}")

@@ -253,7 +253,9 @@ def _suggest(trial: optuna.Trial, spec: Spec):
 
 def run(ctx, scene: Scene, start: Params, cameras: list[Camera], plan: Plan) -> dict:
     """Measure the costs, search, and gather what the outputs show."""
-    optuna.logging.set_verbosity(optuna.logging.WARNING)  # the progress bar says what each trial did
+    # The progress bar says what each trial did; optuna's warnings are only of failed trials, and a
+    # trial fails only when Ctrl-C stops it (any other error ends the run).
+    optuna.logging.set_verbosity(optuna.logging.ERROR)
     renderer = Renderer(ctx, scene)
     objective = Objective(renderer, plan.size, start, cameras, plan.search)
     combinations = math.prod(len(spec.choices) for spec in objective.choice_specs)
