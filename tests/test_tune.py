@@ -1,6 +1,7 @@
 """`sspr tune` on a tiny size and few trials: from deliberately bad parameters it ends better than
 it started and than the defaults, the same seed gives the same result, its preset renders
-through `sspr render` to the error it reported; the budget, Ctrl-C, the cameras and bad input."""
+through `sspr render` to the error it reported and loads in the viewer; the budget, Ctrl-C,
+the cameras and bad input."""
 
 import json
 
@@ -13,6 +14,7 @@ from sspr_gl.errors import UserError
 from sspr_gl.frame import Renderer
 from sspr_gl.output import write_outputs
 from sspr_gl.scene import load_scene
+from sspr_gl.viewer.state import ViewerState
 from test_cli import run_in_process, run_sspr
 
 SIZE = (160, 90)
@@ -58,6 +60,11 @@ def test_tuning_from_bad_parameters_beats_start_and_defaults_reproducibly_and_it
     assert record["camera"]["position"] == data["cameras"][0]["position"]
     assert record["metrics"]["rmse_floor"] == settings["best"]["cameras"][0]["rmse_floor"]
     assert record["metrics"]["rmse_floor"] == data["trials"][data["best_trial"]]["errors"][0]
+
+    viewer = ViewerState.of(load_scene("default"))  # the viewer loads it as one of its own presets
+    viewer.load_preset(first / "best.toml")
+    assert json.loads(json.dumps(viewer.params.to_json())) == settings["best"]["params"]
+    assert list(viewer.camera.position) == data["cameras"][0]["position"]
 
     report = (first / "report.md").read_text()
     for index in range(3):
