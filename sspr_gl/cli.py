@@ -166,8 +166,8 @@ def build_parser() -> argparse.ArgumentParser:
     tuner.add_argument("--seed", type=int, default=0, metavar="N",
                        help="seeds the cameras and the sampler (default 0)")
     tuner.add_argument("--set", action="append", default=[], metavar="name=value", dest="assignments",
-                       help="a starting parameter (repeatable); the truth is the planar reference with "
-                            "the starting floor parameters")
+                       help="a starting parameter (repeatable); the truth is an ideal mirror in the floor "
+                            "with the starting floor look (noise, SSPR intensity, FinalColor)")
     _add_gl_backend(tuner)
     tuner.set_defaults(run=run_tune)
 

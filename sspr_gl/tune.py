@@ -6,17 +6,18 @@ around the scene's camera, or a TOML list). Writes (through tune_outputs): best.
 preset.py's format), report.md, tuning.png (error against cost, Pareto front marked) and
 trials.json (every trial's numbers, what the report and the plot are made from).
 
-The objective. For each camera, the truth is the planar reference (metrics.py's ground truth)
-rendered with the *starting* parameters: their floor look (noise texture and intensity, SSPR
-intensity, FinalColor) and their plane (follow_target, follow_offset). A trial's error is the
-RMSE of its final image against that truth over the whole floor (metrics.floor_mask), the mean
-over the cameras: the floor is what the user sees, so a fade or a stretch that hides a hole is
-rewarded where the hidden pixels come out closer to the mirror and punished where it smears.
-The truth does not follow the trial's floor parameters, unlike `sspr render --reference` (whose
-reference shares every parameter with the frame): against a reference with the trial's own
-sspr_intensity, 0 would give an error of exactly 0 (both floors bare), and against one with the
-trial's own follow_offset, a plane moved far down would too (both reflections gone). Against the
-fixed truth, lowering the SSPR intensity only wins where the reflection is wrong.
+The objective. For each camera, the truth is the planar reference (metrics.py's ground truth) of
+an ideal mirror in the floor as it is drawn (the plane at the floor's height: no follow_target,
+no follow_offset) with the *starting* parameters' floor look (noise texture and intensity, SSPR
+intensity, FinalColor). A trial's error is the RMSE of its final image against that truth over
+the whole floor (metrics.floor_mask), the mean over the cameras: the floor is what the user sees,
+so a fade or a stretch that hides a hole is rewarded where the hidden pixels come out closer to
+the mirror and punished where it smears. The truth does not follow the trial's floor parameters,
+unlike `sspr render --reference` (whose reference shares every parameter with the frame): against
+a reference with the trial's own sspr_intensity, 0 would give an error of exactly 0 (both floors
+bare), and against one with the trial's own follow_offset, a plane moved far down would too (both
+reflections gone). Against the fixed truth, lowering the SSPR intensity wins only where the
+reflection is wrong, and moving the plane only where SSPR's own errors call for it.
 
 What is cached and what is drawn per trial. The truth, the floor mask and the scene pass's depth
 depend on the camera and the starting parameters only, so they are rendered once per camera
@@ -61,7 +62,7 @@ from tqdm import tqdm
 from . import metrics
 from .bench import time_frames
 from .errors import UserError
-from .frame import Renderer
+from .frame import Frame, Renderer
 from .gl.context import renderer_info
 from .params import SPECS, Params, Spec
 from .preset import preset_toml
@@ -156,7 +157,7 @@ def read_camera_file(path: Path, scene: Scene) -> list[Camera]:
 class View:
     """One tuning camera and what every trial is measured against there."""
     camera: Camera
-    truth: object          # the planar reference's Frame, with its buffers
+    truth: Frame           # the planar reference, with its buffers
     floor: np.ndarray      # the floor mask: the pixels the error is taken over
 
 
@@ -165,8 +166,13 @@ class Objective:
         self.renderer = renderer
         self.size = size
         self.start = start
+        # The defaults: the scene's own values of the searched parameters; the others as started.
+        self.default = start.replace(**dict(_searched(renderer.scene.params, search)))
         self.search = search
-        truth_params = start.replace(method="planar")
+        # A range that holds the start and the defaults, which begin the search.
+        self.ranges = {spec.name: _search_range(spec, [getattr(p, spec.name) for p in (start, self.default)])
+                       for spec in search if spec.kind != "choice"}
+        truth_params = start.replace(method="planar", follow_target=None, follow_offset=0.0)
         self.views = []
         for index, camera in enumerate(cameras):
             truth = renderer.render(size, truth_params, camera, dump=True)
@@ -224,7 +230,7 @@ class Objective:
         return errors
 
     def __call__(self, trial: optuna.Trial) -> float:
-        params = self.start.replace(**{spec.name: _suggest(trial, spec) for spec in self.search})
+        params = self.start.replace(**{spec.name: self._suggest(trial, spec) for spec in self.search})
         errors = self.errors(params)
         cost_ms = self.cost_ms(params)
         trial.set_user_attr("errors", errors)
@@ -243,12 +249,19 @@ class Objective:
         return rows
 
 
-def _suggest(trial: optuna.Trial, spec: Spec):
-    if spec.kind == "choice":
-        return trial.suggest_categorical(spec.name, spec.choices)
-    if spec.kind == "int":
-        return trial.suggest_int(spec.name, int(spec.low), int(spec.high))
-    return trial.suggest_float(spec.name, *(spec.tune_range or (spec.low, spec.high)))
+    def _suggest(self, trial: optuna.Trial, spec: Spec):
+        if spec.kind == "choice":
+            return trial.suggest_categorical(spec.name, spec.choices)
+        if spec.kind == "int":
+            return trial.suggest_int(spec.name, *self.ranges[spec.name])
+        return trial.suggest_float(spec.name, *self.ranges[spec.name])
+
+
+def _search_range(spec: Spec, values) -> tuple:
+    """The Spec's range, or its tune_range widened to hold `values`."""
+    low, high = spec.tune_range or (spec.low, spec.high)
+    low, high = min(low, *values), max(high, *values)
+    return (int(low), int(high)) if spec.kind == "int" else (low, high)
 
 
 def run(ctx, scene: Scene, start: Params, cameras: list[Camera], plan: Plan) -> dict:
@@ -267,8 +280,7 @@ def run(ctx, scene: Scene, start: Params, cameras: list[Camera], plan: Plan) -> 
     if budget_ms is not None and cheapest > budget_ms:
         raise UserError(f"budget {budget_ms:.3g} ms per frame: even the cheapest setting takes {cheapest:.3g} ms")
 
-    # The defaults: the scene's own values of the searched parameters; the others stay as started.
-    default = start.replace(**dict(_searched(scene.params, plan.search)))
+    default = objective.default
     study = optuna.create_study(direction="minimize", sampler=optuna.samplers.TPESampler(seed=plan.seed))
     for params in dict.fromkeys(_searched(objective.within_budget(p), plan.search) for p in (start, default)):
         study.enqueue_trial(dict(params))
@@ -353,8 +365,8 @@ def report_markdown(data: dict, command: str) -> str:
         f"{len(data['trials'])} trials{' (interrupted)' if data['interrupted'] else ''}, seed {data['seed']}",
         f"- Device: {data['device']['GL_RENDERER']} ({data['device']['GL_VERSION']}); clock: {data['clock']}",
         f"- Budget: {budget}; scene pass {data['scene_pass_ms']:.3f} ms",
-        "- Error: RMSE of the final image over the whole floor against the planar reference made with the "
-        "starting parameters, mean over the cameras. Cost: the reflection's ms per frame for the setting's "
+        "- Error: RMSE of the final image over the whole floor against the planar reference of a mirror in "
+        "the floor with the starting floor look, mean over the cameras. Cost: the reflection's ms per frame for the setting's "
         "discrete choices, measured once in this run (median of "
         f"{COST_TIMED_FRAMES} frames per camera, mean over the cameras).",
         f"- {data['date']}, `{command}`",

@@ -75,7 +75,7 @@ def test_tuning_from_bad_parameters_beats_start_and_defaults_reproducibly_and_it
         assert plot.size[0] >= 600
 
 
-def test_the_truth_keeps_the_starting_floor_look_so_hiding_the_reflection_does_not_win(ctx):
+def test_the_truth_is_the_floor_mirror_with_the_starting_look_so_hiding_the_reflection_does_not_win(ctx):
     scene = load_scene("default")
     renderer = Renderer(ctx, scene)
     cameras = tune.sample_cameras(scene.camera, scene.floor.height, 2, seed=0)
@@ -88,6 +88,9 @@ def test_the_truth_keeps_the_starting_floor_look_so_hiding_the_reflection_does_n
         assert same_look["rmse_floor"] == 0.0
         # ... against the truth the bare floor is far worse than the default reflection.
         assert np.mean(objective.errors(params)) > 1.2 * default
+    # The truth is the mirror in the floor, wherever the starting parameters put the plane.
+    raised = tune.Objective(renderer, SIZE, scene.params.replace(follow_offset=1.5), cameras, tune.search_specs(None))
+    assert raised.errors(scene.params) == objective.errors(scene.params)
 
 
 def fixed_costs(monkeypatch, ms_by_rt_scale, scene_pass_ms):
