@@ -28,13 +28,14 @@ The cost. The reflection's per-frame time depends on the discrete choices (rt_sc
 "choice" parameters) and hardly on the continuous ones (uniforms of the same dispatches), so it is
 measured once per combination of the searched choices, in this run, before the search: the
 median over a few frames per camera, with timing.timer_for's clock (bench.time_frames). A trial's
-cost is its combination's. So within a run the budget constraint is a fixed function of the
-parameters, and the same seed gives the same trials; between runs a combination within noise of
-the budget may change sides, which the report's cost table shows. A relative budget is a fraction
+cost is its combination's, and the constraint only says whether that is within the budget. So
+within a run the constraint is a fixed function of the parameters, and the same seed gives the
+same trials in any run where the same combinations are within the budget; one within noise of
+the budget may change sides between runs, which the report's cost table shows. A relative budget is a fraction
 of the scene pass's time measured with the same frames, so it means the same on any machine.
 
-The search: optuna's TPE sampler, seeded, with the budget as each trial's constraint
-(cost - budget <= 0: c-TPE learns from the infeasible trials too). Floats are searched over
+The search: optuna's TPE sampler, seeded, with the budget as each trial's constraint (c-TPE
+learns from the infeasible trials too). Floats are searched over
 their Spec's range, or its tune_range where the valid range is mostly flat error (follow_offset).
 The starting and the scene's parameters are its first two trials (with their discrete choices
 moved within the budget where they are over it), so the best is never worse than either, and
@@ -236,7 +237,9 @@ class Objective:
         trial.set_user_attr("errors", errors)
         trial.set_user_attr("cost_ms", cost_ms)
         if self.budget_ms is not None:
-            trial.set_constraint("budget", cost_ms - self.budget_ms)  # feasible where <= 0
+            # 1 over the budget, 0 within (feasible): binary, so that the measured times reach the
+            # search only through which settings are within the budget.
+            trial.set_constraint("budget", float(cost_ms > self.budget_ms))
         return statistics.fmean(errors)
 
     def evaluations(self, params: Params) -> list[dict]:

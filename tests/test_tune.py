@@ -120,8 +120,13 @@ def test_a_relative_budget_makes_slower_settings_infeasible(ctx, monkeypatch):
     best = data["trials"][data["best_trial"]]
     assert best["error"] == min(t["error"] for t in data["trials"] if t["feasible"])
 
-    with pytest.raises(UserError, match="even the cheapest setting takes 0.5 ms"):
-        tune.run(ctx, scene, scene.params, cameras, small_plan(budget_ms=0.25))
+    # Other times with the same settings within the budget: the same search.
+    fixed_costs(monkeypatch, {1: 9.0, 2: 1.6, 4: 1.4, 8: 0.1}, scene_pass_ms=2.0)
+    again = tune.run(ctx, scene, scene.params.replace(**BAD_START), cameras, small_plan(budget_fraction=0.75))
+    assert [t["params"] for t in again["trials"]] == [t["params"] for t in data["trials"]]
+
+    with pytest.raises(UserError, match="even the cheapest setting takes 0.1 ms"):
+        tune.run(ctx, scene, scene.params, cameras, small_plan(budget_ms=0.05))
 
 
 def test_ctrl_c_stops_the_search_and_keeps_the_best_so_far(ctx, monkeypatch, tmp_path):
