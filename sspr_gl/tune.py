@@ -60,7 +60,7 @@ from matplotlib.figure import Figure
 from matplotlib.ticker import NullFormatter
 from tqdm import tqdm
 
-from . import metrics
+from . import metrics, resources
 from .bench import time_frames
 from .errors import UserError
 from .frame import Frame, Renderer
@@ -73,8 +73,9 @@ from .timing import timer_for
 
 # What the engines' users tune by eye: SSPRRender's RTScale, fades, LR stretch and FollowOffset,
 # and SSPR_Bump's noise and SSPR intensity; and this project's choices of how Project works.
-DEFAULT_SEARCH = ("rt_scale", "encoding", "projection_buffer", "fade_vertical", "fade_horizontal", "lr_stretch_threshold",
-                  "lr_stretch_intensity", "follow_offset", "noise_intensity", "sspr_intensity")
+DEFAULT_SEARCH = ("rt_scale", "encoding", "projection_buffer", "fade_vertical", "fade_horizontal",
+                  "lr_stretch_threshold", "lr_stretch_intensity", "follow_offset", "noise_intensity",
+                  "sspr_intensity")
 SEARCHABLE_KINDS = ("float", "int", "choice")
 
 # Sampled cameras: orbit about the target's vertical, height above the floor, and view pitch.
@@ -298,14 +299,15 @@ def run(ctx, scene: Scene, start: Params, cameras: list[Camera], plan: Plan) -> 
         except KeyboardInterrupt:
             interrupted = True
     trials = [t for t in study.trials if t.state == optuna.trial.TrialState.COMPLETE]
-    if not trials:
+    feasible = [t for t in trials if _feasible(t, budget_ms)]
+    if not feasible:  # the first trials are within the budget, so only Ctrl-C leaves none
         raise UserError("interrupted before the first trial finished: nothing written")
-    best_trial = min((t for t in trials if _feasible(t, budget_ms)), key=lambda t: (t.value, t.number))
+    best_trial = min(feasible, key=lambda t: (t.value, t.number))
     best = start.replace(**best_trial.params)
 
     return {
         "date": datetime.datetime.now(datetime.UTC).isoformat(timespec="seconds"),
-        "scene": str(scene.path),
+        "scene": scene.path.stem if scene.path.parent == resources.scenes_dir() else str(scene.path),
         "size": list(plan.size),
         "seed": plan.seed,
         "device": renderer_info(ctx),
