@@ -26,8 +26,9 @@ camera: every searched parameter changes the reflection or the floor pass.
 
 The cost. The reflection's per-frame time depends on the discrete choices (rt_scale and the other
 "choice" parameters) and hardly on the continuous ones (uniforms of the same dispatches), so it is
-measured once per combination of the searched choices, in this run, before the search: the
-median over a few frames per camera, with timing.timer_for's clock (bench.time_frames). A trial's
+measured once per combination of the searched choices, in this run, before the search: per
+camera, the median of a few rounds that each time every combination (so that a change of load
+falls on all alike), with timing.timer_for's clock (bench.time_frames). A trial's
 cost is its combination's, and the constraint only says whether that is within the budget. So
 within a run the constraint is a fixed function of the parameters, and the same seed gives the
 same trials in any run where the same combinations are within the budget; one within noise of
@@ -83,8 +84,11 @@ ORBIT_DEGREES = 30.0
 HEIGHT_FACTORS = (0.6, 1.4)
 PITCH_DEGREES = 6.0
 
-COST_WARMUP_FRAMES = 2
-COST_TIMED_FRAMES = 5
+# The costs are measured in rounds, every setting in each, so that a change of load on a shared
+# machine falls on all of them alike: per round and camera, warm-up frames then timed ones.
+COST_ROUNDS = 3
+COST_WARMUP_FRAMES = 1
+COST_TIMED_FRAMES = 3
 
 
 @dataclass(frozen=True)
@@ -195,18 +199,21 @@ class Objective:
 
     def measure_costs(self, progress) -> None:
         """The reflection's time per frame, per camera, for every combination of the searched
-        choices; and the scene pass's (their median) for a relative budget."""
+        choices (the median of its rounds); and the scene pass's (the median of all) for a
+        relative budget."""
+        combinations = list(itertools.product(*(spec.choices for spec in self.choice_specs)))
+        rounds = {values: [[] for _ in self.views] for values in combinations}
         scene_ms = []
-        for values in itertools.product(*(spec.choices for spec in self.choice_specs)):
-            params = self.start.replace(**dict(zip((spec.name for spec in self.choice_specs), values)))
-            per_camera = []
-            for view in self.views:
-                times = time_frames(self.renderer, self.size, params, COST_WARMUP_FRAMES, COST_TIMED_FRAMES,
-                                    view.camera)
-                per_camera.append(times["reflection_ms"])
-                scene_ms.append(times["passes_ms"]["scene"])
-            self.costs[values] = per_camera
-            progress.update()
+        for _ in range(COST_ROUNDS):
+            for values in combinations:
+                params = self.start.replace(**dict(zip((spec.name for spec in self.choice_specs), values)))
+                for index, view in enumerate(self.views):
+                    times = time_frames(self.renderer, self.size, params, COST_WARMUP_FRAMES, COST_TIMED_FRAMES,
+                                        view.camera)
+                    rounds[values][index].append(times["reflection_ms"])
+                    scene_ms.append(times["passes_ms"]["scene"])
+                progress.update()
+        self.costs = {values: [statistics.median(ms) for ms in per_camera] for values, per_camera in rounds.items()}
         self.scene_pass_ms = statistics.median(scene_ms)
 
     def cost_ms(self, params: Params) -> float:
@@ -276,7 +283,7 @@ def run(ctx, scene: Scene, start: Params, cameras: list[Camera], plan: Plan) -> 
     renderer = Renderer(ctx, scene)
     objective = Objective(renderer, plan.size, start, cameras, plan.search)
     combinations = math.prod(len(spec.choices) for spec in objective.choice_specs)
-    with tqdm(total=combinations, desc="sspr tune: costs", unit="setting", leave=False, disable=None) as progress:
+    with tqdm(total=combinations * COST_ROUNDS, desc="sspr tune: costs", unit="setting", leave=False, disable=None) as progress:
         objective.measure_costs(progress)
     budget_ms = objective.budget_ms = (plan.budget_ms if plan.budget_fraction is None
                                        else plan.budget_fraction * objective.scene_pass_ms)
@@ -371,9 +378,10 @@ def report_markdown(data: dict, command: str) -> str:
         f"- Device: {data['device']['GL_RENDERER']} ({data['device']['GL_VERSION']}); clock: {data['clock']}",
         f"- Budget: {budget}; scene pass {data['scene_pass_ms']:.3f} ms",
         "- Error: RMSE of the final image over the whole floor against the planar reference of a mirror in "
-        "the floor with the starting floor look, mean over the cameras. Cost: the reflection's ms per frame for the setting's "
-        "discrete choices, measured once in this run (median of "
-        f"{COST_TIMED_FRAMES} frames per camera, mean over the cameras).",
+        "the floor with the starting floor look, mean over the cameras.",
+        "- Cost: the reflection's ms per frame for the setting's discrete choices, measured once in this run: "
+        f"per camera the median of {COST_ROUNDS} rounds (each the median of {COST_TIMED_FRAMES} frames) "
+        "that each time every setting, then the mean over the cameras.",
         f"- {data['date']}, `{command}`",
         "",
         "## Settings",
