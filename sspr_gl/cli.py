@@ -162,7 +162,7 @@ def build_parser() -> argparse.ArgumentParser:
                              "in the same run (e.g. 0.5)")
     tuner.add_argument("--trials", type=_positive_int, default=100, metavar="N", help="trials (default 100)")
     tuner.add_argument("--params", metavar="a,b,...",
-                       help="the parameters to search (default: " + ",".join(tune.DEFAULT_SEARCH) + ")")
+                       help="the parameters to search, comma-separated (default: " + ", ".join(tune.DEFAULT_SEARCH) + ")")
     tuner.add_argument("--seed", type=int, default=0, metavar="N",
                        help="seeds the cameras and the sampler (default 0)")
     tuner.add_argument("--set", action="append", default=[], metavar="name=value", dest="assignments",
