@@ -1,10 +1,12 @@
 """`sspr bench`: speed against error, and how the cost scales.
 
 For every scene and size it times each reflection method at each of its bench settings (every
-method in passes.REFLECTION_METHODS, so a new variant is measured as soon as it exists) and
-measures its error against the planar reference. Then it measures how the reflection's cost
-grows with the triangle count (SSPR's should stay flat, the planar re-render's should grow) and
-with the resolution (cost per pixel).
+method in passes.REFLECTION_METHODS, so a new variant is measured as soon as it exists),
+measures its error against the planar reference and lists the GPU memory it holds; beside the
+SSPR it times the bandwidth floor (passes/bandwidth_floor.py) at the same RT sizes. Then it
+measures how the reflection's cost grows with the triangle count at every size (SSPR's should
+stay flat, the planar re-render's should grow; where they cross), with the resolution (cost per
+pixel), and what a frame costs the CPU in Python (timing.cpu_side_per_frame).
 
 Times are per pass, with the clock that is right for the device (timing.py): warm-up frames
 first, then the median of the timed runs. Every report names the device and the clock.
@@ -13,7 +15,9 @@ first, then the median of the timed runs. Every report names the device and the 
 from __future__ import annotations
 
 import datetime
+import functools
 import json
+import math
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -24,9 +28,11 @@ from tqdm import tqdm
 from . import metrics
 from .frame import Renderer
 from .gl.context import renderer_info
+from .gl.memory import held_memory
 from .passes import REFLECTION_METHODS
+from .passes.bandwidth_floor import BandwidthFloor
 from .scene import Camera, Floor, Light, Scene, SceneObject, load_scene, primitives
-from .timing import timer_for
+from .timing import cpu_side_per_frame, timer_for
 
 FRAME_PASSES = ("scene", "floor")  # every other timed pass belongs to the reflection method
 
@@ -48,6 +54,12 @@ class Plan:
             runs=runs or (3 if quick else 15),
             sphere_subdivisions=(3, 4, 5) if quick else (3, 4, 5, 6),
         )
+
+    @property
+    def cpu_sizes(self) -> list[tuple[int, int]]:
+        """The smallest and the largest size: the Python work of a frame should not grow with pixels."""
+        by_pixels = sorted(set(self.sizes), key=lambda size: size[0] * size[1])
+        return list(dict.fromkeys((by_pixels[0], by_pixels[-1])))
 
     @property
     def resolution_series(self) -> list[tuple[int, int]]:
@@ -100,14 +112,34 @@ def time_frames(renderer: Renderer, size, params, warmup: int, runs: int, camera
     }
 
 
+def time_bandwidth_floor(floor: BandwidthFloor, renderer: Renderer, rt_size, plan: Plan) -> float:
+    """The floor pass's median ms at `rt_size`, over the depth the renderer's last frame drew."""
+    for _ in range(plan.warmup):
+        floor.run(renderer.targets, rt_size)
+    timer = timer_for(renderer.ctx)
+    for _ in range(plan.runs):
+        with timer.measure("bandwidth_floor"):
+            floor.run(renderer.targets, rt_size)
+        timer.end_frame()
+    return timer.medians()["bandwidth_floor"]
+
+
+def memory_of(renderer: Renderer, method: str) -> dict[str, list[dict]]:
+    """The GPU targets of the frame (colour, depth: every method needs them) and those the method
+    holds at the size and settings it last ran at."""
+    return {"frame": held_memory(renderer.targets), "method": held_memory(renderer.method(method))}
+
+
 def run(ctx, plan: Plan) -> dict:
     configs = configurations()
     scaling_configs = default_configurations()
     jobs = (len(plan.scenes) * len(plan.sizes) * len(configs)
-            + len(plan.sphere_subdivisions) * len(scaling_configs)
-            + len(plan.resolution_series) * len(scaling_configs))
+            + len(plan.sphere_subdivisions) * len(plan.sizes) * len(scaling_configs)
+            + len(plan.resolution_series) * len(scaling_configs)
+            + len(plan.cpu_sizes) * len(scaling_configs))
     progress = tqdm(total=jobs, desc="sspr bench", unit="config", leave=False, disable=None)  # off when not a TTY
-    results, triangle_scaling, resolution_scaling = [], [], []
+    results, floor_pass, triangle_scaling, resolution_scaling, cpu_side = [], [], [], [], []
+    floor = BandwidthFloor(ctx)
 
     for scene_name in plan.scenes:
         renderer = Renderer(ctx, load_scene(scene_name))
@@ -119,19 +151,27 @@ def run(ctx, plan: Plan) -> dict:
                 frame = renderer.render(size, params, dump=True)
                 scores, _, _ = metrics.against_reference(renderer, frame)
                 results.append({"scene": scene_name, "size": list(size), **config, **times,
-                                "rt_size": list(frame.reflection_size), "metrics": scores})
+                                "rt_size": list(frame.reflection_size), "metrics": scores,
+                                "memory": memory_of(renderer, config["method"])})
                 progress.update()
+            sspr_rt_sizes = {tuple(row["rt_size"]) for row in results
+                             if row["method"] == "sspr" and row["scene"] == scene_name and tuple(row["size"]) == size}
+            for rt_size in sorted(sspr_rt_sizes, reverse=True):
+                floor_pass.append({"scene": scene_name, "size": list(size), "rt_size": list(rt_size),
+                                   "ms": time_bandwidth_floor(floor, renderer, rt_size, plan)})
+    floor.release()
 
     for subdivisions in plan.sphere_subdivisions:
         scene = scaling_scene(subdivisions)
         renderer = Renderer(ctx, scene)
-        size = min(plan.sizes, key=lambda s: s[0] * s[1])
-        for config in scaling_configs:
-            progress.set_postfix_str(f"{scene.triangle_count} triangles {config['label']}")
-            times = time_frames(renderer, size, scene.params.replace(method=config["method"]), plan.warmup, plan.runs)
-            triangle_scaling.append({"triangles": scene.triangle_count, "size": list(size),
-                                     "label": config["label"], **times})
-            progress.update()
+        for size in plan.sizes:
+            for config in scaling_configs:
+                progress.set_postfix_str(f"{scene.triangle_count} triangles {size[0]}x{size[1]} {config['label']}")
+                times = time_frames(renderer, size, scene.params.replace(method=config["method"]),
+                                    plan.warmup, plan.runs)
+                triangle_scaling.append({"triangles": scene.triangle_count, "size": list(size),
+                                         "label": config["label"], **times})
+                progress.update()
 
     renderer = Renderer(ctx, load_scene(plan.scenes[0]))
     for size in plan.resolution_series:
@@ -144,6 +184,16 @@ def run(ctx, plan: Plan) -> dict:
                                        "label": config["label"], **times,
                                        "reflection_ns_per_pixel": times["reflection_ms"] * 1e6 / pixels})
             progress.update()
+
+    for size in plan.cpu_sizes:
+        for config in scaling_configs:
+            progress.set_postfix_str(f"CPU side {size[0]}x{size[1]} {config['label']}")
+            params = renderer.scene.params.replace(method=config["method"])
+            for _ in range(plan.warmup):
+                renderer.draw(size, params)
+            cpu_side.append({"scene": plan.scenes[0], "size": list(size), "label": config["label"],
+                             **cpu_side_per_frame(functools.partial(renderer.draw, size, params), plan.runs)})
+            progress.update()
     progress.close()
 
     return {
@@ -155,9 +205,64 @@ def run(ctx, plan: Plan) -> dict:
         "statistic": "median per pass",
         "reference": "planar reflection at full size",
         "results": results,
+        "bandwidth_floor": floor_pass,
         "triangle_scaling": triangle_scaling,
+        "crossover": crossovers(triangle_scaling),
         "resolution_scaling": resolution_scaling,
+        "cpu_side": cpu_side,
     }
+
+
+def crossovers(triangle_scaling: list[dict]) -> list[dict]:
+    """Per size: how much SSPR's and the planar re-render's costs grow over the triangle series,
+    and the triangle count where SSPR becomes the cheaper one, interpolated between the two
+    counts around the change in log-log space (None where it is cheaper from the first count, or
+    never in the series: `sspr_cheaper` says which)."""
+    crossings = []
+    for size in dict.fromkeys(tuple(row["size"]) for row in triangle_scaling):
+        def series(label, size=size):
+            return sorted((row["triangles"], row["reflection_ms"]) for row in triangle_scaling
+                          if row["label"] == label and tuple(row["size"]) == size)
+        sspr, planar = series("sspr"), series("planar")
+        triangles = [count for count, _ in sspr]
+        gaps = [math.log(p / s) for (_, s), (_, p) in zip(sspr, planar)]  # > 0 where SSPR is cheaper
+        crossing = None
+        for i in range(1, len(gaps)):
+            if gaps[i - 1] <= 0 < gaps[i]:
+                t = -gaps[i - 1] / (gaps[i] - gaps[i - 1])
+                crossing = math.exp(math.log(triangles[i - 1]) + t * math.log(triangles[i] / triangles[i - 1]))
+                break
+        crossings.append({
+            "size": list(size), "triangles": [triangles[0], triangles[-1]],
+            "sspr_growth": sspr[-1][1] / sspr[0][1], "planar_growth": planar[-1][1] / planar[0][1],
+            "sspr_cheaper": "from the start" if gaps[0] > 0 else ("never" if crossing is None else "from crossover"),
+            "crossover_triangles": crossing,
+        })
+    return crossings
+
+
+def per_rt_texel(results: list[dict]) -> list[dict]:
+    """The SSPR's (seed encoding, image) ns per RT texel at each RT scale, and its ratio to RT
+    scale 1's, per scene and size: a fixed overhead would make the small targets dearer."""
+    rows = []
+    for (scene, size), group in _grouped_by(results, lambda row: (row["scene"], tuple(row["size"]))):
+        costs = {row["settings"]["rt_scale"]: row["reflection_ms"] * 1e6 / (row["rt_size"][0] * row["rt_size"][1])
+                 for row in group if row["method"] == "sspr" and set(row["settings"]) == {"rt_scale"}}
+        if 1 in costs:
+            rows.append({"scene": scene, "size": list(size), "ns_per_texel": costs,
+                         "ratio_to_scale_1": {scale: cost / costs[1] for scale, cost in costs.items()}})
+    return rows
+
+
+def _grouped_by(rows, key):
+    groups = {}
+    for row in rows:
+        groups.setdefault(key(row), []).append(row)
+    return groups.items()
+
+
+def _mib(rows) -> str:
+    return f"{sum(row['bytes'] for row in rows) / 2**20:.2f}"
 
 
 def _number(value, digits=3) -> str:
@@ -192,35 +297,99 @@ def report_markdown(data: dict, command: str) -> str:
             f"{_number(m['holes'])} | {_number(m['leak'])} | {_number(m['rmse_available'], 4)} | "
             f"{_number(m['psnr_available'], 1)} | {_number(m['rmse_floor'], 4)} | {_number(m['flip'], 4)} | "
             f"{_number(m['ssim'])} |")
-    lines += ["", "![speed against error](speed_vs_error.png)", "",
-              "## Cost as the scene grows", "",
-              "| triangles | " + " | ".join(f"{label} ms" for label in _labels(data["triangle_scaling"]))
+    lines += ["", "![speed against error](speed_vs_error.png)", ""]
+    lines += _floor_section(data) + _memory_section(data)
+    lines += ["## Cost as the scene grows", "",
+              "| size | triangles | " + " | ".join(f"{label} ms" for label in _labels(data["triangle_scaling"]))
               + " | scene pass ms |",
-              "|---:|" + "---:|" * (len(_labels(data["triangle_scaling"])) + 1)]
-    for triangles, rows in _grouped(data["triangle_scaling"], "triangles"):
-        lines.append(f"| {triangles} | " + " | ".join(_number(r["reflection_ms"], 2) for r in rows)
+              "|---|---:|" + "---:|" * (len(_labels(data["triangle_scaling"])) + 1)]
+    for (size, triangles), rows in sorted(_grouped_by(data["triangle_scaling"],
+                                                      lambda row: (tuple(row["size"]), row["triangles"]))):
+        lines.append(f"| {size[0]}x{size[1]} | {triangles} | " + " | ".join(_number(r["reflection_ms"], 2) for r in rows)
                      + f" | {_number(rows[0]['passes_ms']['scene'], 2)} |")
+    lines += ["", "SSPR time at the most triangles over its time at the fewest (the target: at most 1.15), the "
+              "same for the planar re-render, and the triangle count from which SSPR is the cheaper "
+              "(log-log interpolation between the measured counts):", "",
+              "| size | triangles | SSPR growth | planar growth | SSPR cheaper than planar |", "|---|---|---:|---:|---|"]
+    for row in data["crossover"]:
+        low, high = row["triangles"]
+        cheaper = (f"from {row['crossover_triangles']:,.0f} triangles" if row["sspr_cheaper"] == "from crossover"
+                   else {"from the start": f"at every count (from {low} or fewer)", "never": "never in range"}[
+                       row["sspr_cheaper"]])
+        lines.append(f"| {row['size'][0]}x{row['size'][1]} | {low}..{high} | {_number(row['sspr_growth'], 2)} | "
+                     f"{_number(row['planar_growth'], 2)} | {cheaper} |")
     lines += ["", "## Cost as the resolution grows", "",
               "| size | " + " | ".join(f"{label} ms (ns/pixel)" for label in _labels(data["resolution_scaling"]))
               + " |",
               "|---|" + "---:|" * len(_labels(data["resolution_scaling"]))]
-    for _, rows in _grouped(data["resolution_scaling"], "pixels"):
+    for _, rows in sorted(_grouped_by(data["resolution_scaling"], lambda row: row["pixels"])):
         size = rows[0]["size"]
         lines.append(f"| {size[0]}x{size[1]} | " + " | ".join(
             f"{_number(r['reflection_ms'], 2)} ({_number(r['reflection_ns_per_pixel'], 1)})" for r in rows) + " |")
-    lines += ["", "![scaling](scaling.png)", ""]
+    lines += ["", "SSPR (seed encoding, image) ns per RT texel, and as a multiple of RT scale 1's (the target: "
+              "at most 1.5 at scales 2 and 4):", "",
+              "| scene | size | rt_scale 1 ns/texel | rt_scale 2 ns/texel (x) | rt_scale 4 ns/texel (x) |",
+              "|---|---|---:|---:|---:|"]
+    for row in per_rt_texel(data["results"]):
+        cells = [f"{_number(row['ns_per_texel'][scale], 1)} ({_number(row['ratio_to_scale_1'][scale], 2)})"
+                 if scale in row["ns_per_texel"] else "-" for scale in (2, 4)]
+        lines.append(f"| {row['scene']} | {row['size'][0]}x{row['size'][1]} | "
+                     f"{_number(row['ns_per_texel'][1], 1)} | " + " | ".join(cells) + " |")
+    lines += ["", "![scaling](scaling.png)", ""] + _cpu_section(data)
     return "\n".join(lines)
+
+
+def _floor_section(data: dict) -> list[str]:
+    floors = {(row["scene"], tuple(row["size"]), tuple(row["rt_size"])): row["ms"] for row in data["bandwidth_floor"]}
+    lines = ["## Against the bandwidth floor", "",
+             "The floor pass reads the depth under each RT texel once and writes one uint per texel, at the "
+             "same RT size; the SSPR's time is all its passes (clear, project, pick for the exact encoding, "
+             "resolve). The target at RT scale 1: at most 3 times the floor.", "",
+             "| scene | size | method | RT size | SSPR ms | floor ms | SSPR / floor |", "|---|---|---|---|---:|---:|---:|"]
+    for row in data["results"]:
+        floor_ms = floors.get((row["scene"], tuple(row["size"]), tuple(row["rt_size"])))
+        if row["method"] == "sspr" and floor_ms:
+            lines.append(f"| {row['scene']} | {row['size'][0]}x{row['size'][1]} | {row['label']} | "
+                         f"{row['rt_size'][0]}x{row['rt_size'][1]} | {_number(row['reflection_ms'], 2)} | "
+                         f"{_number(floor_ms, 2)} | {_number(row['reflection_ms'] / floor_ms, 2)} |")
+    return lines + [""]
+
+
+def _memory_section(data: dict) -> list[str]:
+    """Per size and method, for the first scene (the targets depend on the size, not the scene)."""
+    first_scene = data["results"][0]["scene"]
+    lines = ["## GPU memory", "",
+             "What each method holds at each size, read off its moderngl textures and buffers "
+             "(texels x components x bytes; driver padding not counted), beside the frame's colour and "
+             "depth that every method needs.", "",
+             "| size | method | its targets | its MiB | frame MiB | total MiB |", "|---|---|---|---:|---:|---:|"]
+    for row in data["results"]:
+        if row["scene"] != first_scene:
+            continue
+        own, frame = row["memory"]["method"], row["memory"]["frame"]
+        targets = ", ".join(f"{target['name']} ({target['format']}) {target['bytes']:,} B" for target in own)
+        lines.append(f"| {row['size'][0]}x{row['size'][1]} | {row['label']} | {targets} | {_mib(own)} | "
+                     f"{_mib(frame)} | {_mib(own + frame)} |")
+    return lines + [""]
+
+
+def _cpu_section(data: dict) -> list[str]:
+    lines = ["## CPU side per frame", "",
+             "Renderer.draw on warm frames without a timer, under cProfile: Python ms is the time in Python "
+             "frames and non-GL C calls (numpy), an upper bound (the profiler's overhead is in it); GL-call ms "
+             "is the time inside moderngl's C calls, where a software renderer also runs the GPU work. "
+             "The target: Python under 1 ms, no GPU object made, no shader compiled.", "",
+             "| scene | size | method | Python ms | GL-call ms | GPU objects made | shaders compiled |",
+             "|---|---|---|---:|---:|---:|---:|"]
+    for row in data["cpu_side"]:
+        lines.append(f"| {row['scene']} | {row['size'][0]}x{row['size'][1]} | {row['label']} | "
+                     f"{_number(row['python_ms'], 3)} | {_number(row['gl_calls_ms'], 2)} | {row['gl_objects_made']} | "
+                     f"{row['shaders_compiled']} |")
+    return lines + [""]
 
 
 def _labels(rows):
     return list(dict.fromkeys(row["label"] for row in rows))
-
-
-def _grouped(rows, key):
-    groups = {}
-    for row in rows:
-        groups.setdefault(row[key], []).append(row)
-    return sorted(groups.items())
 
 
 def plot_speed_vs_error(data: dict, path: Path):
@@ -263,9 +432,10 @@ def plot_speed_vs_error(data: dict, path: Path):
 def plot_scaling(data: dict, path: Path):
     figure = Figure(figsize=(10, 4))
     by_triangles, by_pixels = figure.subplots(1, 2)
-    for label in _labels(data["triangle_scaling"]):
-        rows = [r for r in data["triangle_scaling"] if r["label"] == label]
-        by_triangles.plot([r["triangles"] for r in rows], [r["reflection_ms"] for r in rows], "o-", label=label)
+    for (label, size), rows in _grouped_by(data["triangle_scaling"], lambda row: (row["label"], tuple(row["size"]))):
+        by_triangles.plot([r["triangles"] for r in rows], [r["reflection_ms"] for r in rows], "o-",
+                          label=f"{label} {size[0]}x{size[1]}")
+    for label in _labels(data["resolution_scaling"]):
         rows = [r for r in data["resolution_scaling"] if r["label"] == label]
         by_pixels.plot([r["pixels"] for r in rows], [r["reflection_ms"] for r in rows], "o-", label=label)
     for axes, title, xlabel in ((by_triangles, "reflection cost as the scene grows", "triangles"),

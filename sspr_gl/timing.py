@@ -12,6 +12,8 @@ every report also names the timer's `clock`.
 
 from __future__ import annotations
 
+import cProfile
+import pstats
 import statistics
 import time
 from collections import defaultdict
@@ -96,3 +98,38 @@ class NoTimer:
 
 def timer_for(ctx: moderngl.Context) -> WallTimer | QueryTimer:
     return WallTimer(ctx) if is_software_renderer(ctx) else QueryTimer(ctx)
+
+
+# What a frame may call in moderngl that makes a GPU object (a texture, a buffer, a compiled
+# shader...): none should run once a renderer is warm.
+GL_OBJECT_MAKERS = frozenset({"texture", "texture_array", "depth_texture", "texture_cube", "texture3d",
+                              "buffer", "renderbuffer", "depth_renderbuffer", "framebuffer", "vertex_array",
+                              "simple_vertex_array", "program", "compute_shader", "query", "sampler"})
+SHADER_COMPILERS = frozenset({"program", "compute_shader"})
+
+
+def cpu_side_per_frame(draw, frames: int) -> dict:
+    """The Python work of `frames` calls of `draw` (warm frames, no timer), under cProfile.
+
+    Every call into moderngl's C extension (module `mgl`: uniform writes, binds, dispatches,
+    draws) is counted as GL time: on a software renderer the GPU work runs inside those calls
+    and cannot be told apart from the driver's own CPU cost, so it is all left out. What is left,
+    the time spent in Python frames and in other C calls (numpy), is the per-frame CPU cost of
+    the renderer's own code; the profiler's overhead makes it an upper bound. Also counts the
+    moderngl calls that make a GPU object or compile a shader."""
+    profile = cProfile.Profile()
+    profile.enable()
+    for _ in range(frames):
+        draw()
+    profile.disable()
+    total_s = gl_s = 0.0
+    made = compiled = 0
+    for (file, _, function), (_, calls, own_s, _, _) in pstats.Stats(profile).stats.items():
+        total_s += own_s
+        if file == "~" and "'mgl." in function:
+            gl_s += own_s
+        elif file.endswith(("moderngl/__init__.py", "moderngl\\__init__.py")) and function in GL_OBJECT_MAKERS:
+            made += calls
+            compiled += calls if function in SHADER_COMPILERS else 0
+    return {"frames": frames, "python_ms": (total_s - gl_s) * 1000.0 / frames, "gl_calls_ms": gl_s * 1000.0 / frames,
+            "gl_objects_made": made, "shaders_compiled": compiled}
