@@ -29,9 +29,26 @@ def test_quick_bench_writes_report_results_and_plots(tmp_path):
     assert triangles[0] < 20_000 and triangles[-1] > 200_000
     assert len(data["resolution_scaling"]) == 9
 
+    # The floor pass at every RT size an SSPR row ran at, and every row's memory at its RT size.
+    sspr_rows = [row for row in data["results"] if row["method"] == "sspr"]
+    assert {tuple(row["rt_size"]) for row in data["bandwidth_floor"]} == {tuple(row["rt_size"]) for row in sspr_rows}
+    assert all(row["ms"] > 0 for row in data["bandwidth_floor"])
+    for row in sspr_rows:
+        layers = 2 if row["settings"].get("encoding") == "exact" else 1
+        texels = row["rt_size"][0] * row["rt_size"][1]
+        assert [m["bytes"] for m in row["memory"]["method"]] == [texels * 4 * layers, texels * 4]
+        assert sum(m["bytes"] for m in row["memory"]["frame"]) == 48 * 32 * 8
+    [crossover] = data["crossover"]
+    assert crossover["size"] == [48, 32] and crossover["triangles"] == [triangles[0], triangles[-1]]
+    assert [row["label"] for row in data["cpu_side"]] == ["sspr", "planar", "ssr"]
+    assert all(row["gl_objects_made"] == 0 and row["shaders_compiled"] == 0 for row in data["cpu_side"])
+
     report = (out / "report.md").read_text()
     assert data["device"]["GL_RENDERER"] in report and data["clock"] in report
-    assert report.count("| default | 48x32 |") == len(labels)
+    assert report.count("| default | 48x32 |") == len(labels) + len(sspr_rows) + 1 + len(data["cpu_side"])
+    for section in ("## Against the bandwidth floor", "## GPU memory", "SSPR cheaper than planar",
+                    "rt_scale 2 ns/texel", "## CPU side per frame"):
+        assert section in report
     for name in ("speed_vs_error.png", "scaling.png"):
         with Image.open(out / name) as image:
             assert image.size[0] > 400

@@ -1,0 +1,86 @@
+"""The bench's performance instruments: the bandwidth floor pass reads what the SSPR reads and
+writes one uint per texel, the memory listing matches what each method's layout must hold, the
+CPU-side counter sees a GPU object made in a frame, and the crossover is where the two series
+cross."""
+
+import math
+
+import numpy as np
+import pytest
+
+from sspr_gl.bench import crossovers, memory_of
+from sspr_gl.gl.readback import read_depth, read_uint
+from sspr_gl.passes.bandwidth_floor import BandwidthFloor
+from sspr_gl.timing import cpu_side_per_frame
+
+SIZE = (50, 31)  # odd, so every RT scale rounds up
+
+
+@pytest.mark.parametrize("rt_size", [(50, 31), (25, 16), (13, 8)])
+def test_bandwidth_floor_writes_the_depth_under_each_rt_texel(ctx, renderers, rt_size):
+    renderer = renderers("default")
+    renderer.draw(SIZE)
+    floor = BandwidthFloor(ctx)
+    floor.run(renderer.targets, rt_size)
+    depth = read_depth(renderer.targets.depth)
+    # The texel under each RT texel's centre, the rule of screen.glsl in integers.
+    rows = ((2 * np.arange(rt_size[1]) + 1) * SIZE[1]) // (2 * rt_size[1])
+    columns = ((2 * np.arange(rt_size[0]) + 1) * SIZE[0]) // (2 * rt_size[0])
+    expected = depth[np.ix_(rows, columns)].view(np.uint32)
+    np.testing.assert_array_equal(read_uint(floor.output), expected)
+    assert (expected != 0).any() and (expected == 0).any()  # both geometry and background under it
+    floor.release()
+
+
+def _bytes(rows):
+    return {row["name"]: row["bytes"] for row in rows}
+
+
+@pytest.mark.parametrize(("settings", "projection_bytes"), [
+    ({"rt_scale": 2}, 25 * 16 * 4),
+    ({"rt_scale": 2, "encoding": "exact"}, 25 * 16 * 4 * 2),
+    ({"rt_scale": 2, "projection_buffer": "ssbo"}, 25 * 16 * 4),
+    ({"rt_scale": 4, "encoding": "exact"}, 13 * 8 * 4 * 2),
+])
+def test_sspr_memory_is_its_projection_layers_and_reflection_at_rt_size(renderers, settings, projection_bytes):
+    renderer = renderers("default")
+    params = renderer.scene.params.replace(method="sspr", **settings)
+    renderer.draw(SIZE, params)
+    memory = memory_of(renderer, "sspr")
+    rt_texels = math.ceil(SIZE[0] / settings["rt_scale"]) * math.ceil(SIZE[1] / settings["rt_scale"])
+    assert _bytes(memory["method"]) == {"targets.projection": projection_bytes, "targets.reflection": rt_texels * 4}
+    assert _bytes(memory["frame"]) == {"color": 50 * 31 * 4, "depth": 50 * 31 * 4}  # RGBA8, 32-bit float
+
+
+def test_planar_holds_a_full_size_colour_and_depth_and_ssr_only_its_reflection(renderers):
+    renderer = renderers("default")
+    renderer.draw(SIZE, renderer.scene.params.replace(method="planar"))
+    assert _bytes(memory_of(renderer, "planar")["method"]) == {"targets.color": 50 * 31 * 4, "targets.depth": 50 * 31 * 4}
+    renderer.draw(SIZE, renderer.scene.params.replace(method="ssr", rt_scale=2))
+    assert _bytes(memory_of(renderer, "ssr")["method"]) == {"reflection": 25 * 16 * 4}
+
+
+def test_a_warm_frame_makes_no_gpu_object_and_the_counter_would_see_one(ctx, renderers):
+    renderer = renderers("default")
+    params = renderer.scene.params.replace(method="sspr", encoding="exact")
+    renderer.draw(SIZE, params)
+    warm = cpu_side_per_frame(lambda: renderer.draw(SIZE, params), 3)
+    assert warm["gl_objects_made"] == 0 and warm["shaders_compiled"] == 0
+    assert warm["python_ms"] > 0 and warm["gl_calls_ms"] > 0
+    leaky = cpu_side_per_frame(lambda: ctx.texture((2, 2), 4).release(), 3)
+    assert leaky["gl_objects_made"] == 3 and leaky["shaders_compiled"] == 0
+
+
+def _series(sspr_ms, planar_ms, triangles=(10_000, 1_000_000)):
+    return [{"triangles": count, "size": [64, 32], "label": label, "reflection_ms": ms}
+            for label, times in (("sspr", sspr_ms), ("planar", planar_ms)) for count, ms in zip(triangles, times)]
+
+
+def test_crossover_is_interpolated_in_log_space_and_says_when_there_is_none():
+    [crossing] = crossovers(_series((2.0, 2.0), (1.0, 4.0)))
+    # log(planar / sspr) goes from -log 2 to +log 2: zero half-way in log triangles.
+    assert crossing["sspr_cheaper"] == "from crossover"
+    assert crossing["crossover_triangles"] == pytest.approx(100_000)
+    assert crossing["sspr_growth"] == 1.0 and crossing["planar_growth"] == 4.0
+    assert crossovers(_series((2.0, 2.0), (1.0, 1.5)))[0]["sspr_cheaper"] == "never"
+    assert crossovers(_series((1.0, 1.0), (2.0, 3.0)))[0]["sspr_cheaper"] == "from the start"
