@@ -377,13 +377,16 @@ def _cpu_section(data: dict) -> list[str]:
     lines = ["## CPU side per frame", "",
              "Renderer.draw on warm frames without a timer, under cProfile: Python ms is the time in Python "
              "frames and non-GL C calls (numpy), an upper bound (the profiler's overhead is in it); GL-call ms "
-             "is the time inside moderngl's C calls, where a software renderer also runs the GPU work. "
-             "The target: Python under 1 ms, no GPU object made, no shader compiled.", "",
-             "| scene | size | method | Python ms | GL-call ms | GPU objects made | shaders compiled |",
-             "|---|---|---|---:|---:|---:|---:|"]
+             "is the time inside moderngl's C calls, where a software renderer also runs the GPU work "
+             "(its threads also share the CPU with Python, which slows Python at large sizes); function calls "
+             "per frame are what no contention changes. The target: Python under 1 ms, no GPU object made, "
+             "no shader compiled.", "",
+             "| scene | size | method | Python ms | GL-call ms | calls per frame | GPU objects made | shaders compiled |",
+             "|---|---|---|---:|---:|---:|---:|---:|"]
     for row in data["cpu_side"]:
         lines.append(f"| {row['scene']} | {row['size'][0]}x{row['size'][1]} | {row['label']} | "
-                     f"{_number(row['python_ms'], 3)} | {_number(row['gl_calls_ms'], 2)} | {row['gl_objects_made']} | "
+                     f"{_number(row['python_ms'], 3)} | {_number(row['gl_calls_ms'], 2)} | "
+                     f"{row['calls_per_frame']:.0f} | {row['gl_objects_made']} | "
                      f"{row['shaders_compiled']} |")
     return lines + [""]
 

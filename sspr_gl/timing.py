@@ -115,21 +115,24 @@ def cpu_side_per_frame(draw, frames: int) -> dict:
     draws) is counted as GL time: on a software renderer the GPU work runs inside those calls
     and cannot be told apart from the driver's own CPU cost, so it is all left out. What is left,
     the time spent in Python frames and in other C calls (numpy), is the per-frame CPU cost of
-    the renderer's own code; the profiler's overhead makes it an upper bound. Also counts the
-    moderngl calls that make a GPU object or compile a shader."""
+    the renderer's own code; the profiler's overhead makes it an upper bound, and so do the
+    software renderer's threads where they share the CPU with it. Also counts the function calls
+    per frame (which no contention changes: the same at every size when no Python work scales
+    with pixels) and the moderngl calls that make a GPU object or compile a shader."""
     profile = cProfile.Profile()
     profile.enable()
     for _ in range(frames):
         draw()
     profile.disable()
     total_s = gl_s = 0.0
-    made = compiled = 0
+    calls_made = made = compiled = 0
     for (file, _, function), (_, calls, own_s, _, _) in pstats.Stats(profile).stats.items():
         total_s += own_s
+        calls_made += calls
         if file == "~" and "'mgl." in function:
             gl_s += own_s
         elif file.endswith(("moderngl/__init__.py", "moderngl\\__init__.py")) and function in GL_OBJECT_MAKERS:
             made += calls
             compiled += calls if function in SHADER_COMPILERS else 0
     return {"frames": frames, "python_ms": (total_s - gl_s) * 1000.0 / frames, "gl_calls_ms": gl_s * 1000.0 / frames,
-            "gl_objects_made": made, "shaders_compiled": compiled}
+            "calls_per_frame": calls_made / frames, "gl_objects_made": made, "shaders_compiled": compiled}

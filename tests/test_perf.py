@@ -67,6 +67,9 @@ def test_a_warm_frame_makes_no_gpu_object_and_the_counter_would_see_one(ctx, ren
     warm = cpu_side_per_frame(lambda: renderer.draw(SIZE, params), 3)
     assert warm["gl_objects_made"] == 0 and warm["shaders_compiled"] == 0
     assert warm["python_ms"] > 0 and warm["gl_calls_ms"] > 0
+    renderer.draw((4 * SIZE[0], 4 * SIZE[1]), params)
+    larger = cpu_side_per_frame(lambda: renderer.draw((4 * SIZE[0], 4 * SIZE[1]), params), 3)
+    assert larger["calls_per_frame"] == warm["calls_per_frame"]  # no Python work grows with pixels
     leaky = cpu_side_per_frame(lambda: ctx.texture((2, 2), 4).release(), 3)
     assert leaky["gl_objects_made"] == 3 and leaky["shaders_compiled"] == 0
 
