@@ -2,8 +2,8 @@
 
 For every scene and size it times each reflection method at each of its bench settings (every
 method in passes.REFLECTION_METHODS, so a new variant is measured as soon as it exists),
-measures its error against the planar reference and lists the GPU memory it holds; beside the
-SSPR it times the bandwidth floor (passes/bandwidth_floor.py) at the same RT sizes. Then it
+measures its error against the planar reference and lists the GPU memory it holds; after each
+timed SSPR frame it times the bandwidth floor (passes/bandwidth_floor.py) at the same RT size. Then it
 measures how the reflection's cost grows with the triangle count at every size (SSPR's should
 stay flat, the planar re-render's should grow; where they cross), with the resolution (cost per
 pixel), and what a frame costs the CPU in Python (timing.cpu_side_per_frame).
@@ -14,6 +14,7 @@ first, then the median of the timed runs. Every report names the device and the 
 
 from __future__ import annotations
 
+import contextlib
 import datetime
 import functools
 import json
@@ -31,6 +32,7 @@ from .gl.context import renderer_info
 from .gl.memory import held_memory
 from .passes import REFLECTION_METHODS
 from .passes.bandwidth_floor import BandwidthFloor
+from .passes.targets import scaled_size
 from .scene import Camera, Floor, Light, Scene, SceneObject, load_scene, primitives
 from .timing import cpu_side_per_frame, timer_for
 
@@ -96,32 +98,28 @@ def scaling_scene(subdivisions: int) -> Scene:
                  light=Light(direction=(-0.3, -1.0, -0.4)), floor=Floor(), objects=tuple(objects))
 
 
-def time_frames(renderer: Renderer, size, params, warmup: int, runs: int, camera=None) -> dict[str, float]:
+def time_frames(renderer: Renderer, size, params, warmup: int, runs: int, camera=None,
+                floor: BandwidthFloor | None = None) -> dict:
     """Median per-pass times of `runs` frames after `warmup` untimed ones; the reflection method's
-    share of them, and the whole frame's."""
-    for _ in range(warmup):
-        renderer.draw(size, params, camera)
-    timer = timer_for(renderer.ctx)
-    for _ in range(runs):
-        renderer.draw(size, params, camera, timer=timer)
+    share of them, and the whole frame's. With a `floor`, also the bandwidth floor's at the
+    reflection's RT size, run after every frame over the depth that frame drew, so both are timed
+    under the same load."""
+    timer, floor_timer = timer_for(renderer.ctx), timer_for(renderer.ctx)
+    rt_size = scaled_size(size, params.rt_scale)
+    for run in range(warmup + runs):
+        timed = run >= warmup
+        renderer.draw(size, params, camera, timer=timer if timed else None)
+        if floor is not None:
+            with floor_timer.measure("bandwidth_floor") if timed else contextlib.nullcontext():
+                floor.run(renderer.targets, rt_size)
+            floor_timer.end_frame()
     passes = timer.medians()
     return {
         "passes_ms": passes,
         "reflection_ms": sum(ms for name, ms in passes.items() if name not in FRAME_PASSES),
         "frame_ms": sum(passes.values()),
+        **({"floor_ms": floor_timer.medians()["bandwidth_floor"]} if floor is not None else {}),
     }
-
-
-def time_bandwidth_floor(floor: BandwidthFloor, renderer: Renderer, rt_size, plan: Plan) -> float:
-    """The floor pass's median ms at `rt_size`, over the depth the renderer's last frame drew."""
-    for _ in range(plan.warmup):
-        floor.run(renderer.targets, rt_size)
-    timer = timer_for(renderer.ctx)
-    for _ in range(plan.runs):
-        with timer.measure("bandwidth_floor"):
-            floor.run(renderer.targets, rt_size)
-        timer.end_frame()
-    return timer.medians()["bandwidth_floor"]
 
 
 def memory_of(renderer: Renderer, method: str) -> dict[str, list[dict]]:
@@ -138,7 +136,7 @@ def run(ctx, plan: Plan) -> dict:
             + len(plan.resolution_series) * len(scaling_configs)
             + len(plan.cpu_sizes) * len(scaling_configs))
     progress = tqdm(total=jobs, desc="sspr bench", unit="config", leave=False, disable=None)  # off when not a TTY
-    results, floor_pass, triangle_scaling, resolution_scaling, cpu_side = [], [], [], [], []
+    results, triangle_scaling, resolution_scaling, cpu_side = [], [], [], []
     floor = BandwidthFloor(ctx)
 
     for scene_name in plan.scenes:
@@ -147,18 +145,14 @@ def run(ctx, plan: Plan) -> dict:
             for config in configs:
                 progress.set_postfix_str(f"{scene_name} {size[0]}x{size[1]} {config['label']}")
                 params = renderer.scene.params.replace(method=config["method"], **config["settings"])
-                times = time_frames(renderer, size, params, plan.warmup, plan.runs)
+                times = time_frames(renderer, size, params, plan.warmup, plan.runs,
+                                    floor=floor if config["method"] == "sspr" else None)
                 frame = renderer.render(size, params, dump=True)
                 scores, _, _ = metrics.against_reference(renderer, frame)
                 results.append({"scene": scene_name, "size": list(size), **config, **times,
                                 "rt_size": list(frame.reflection_size), "metrics": scores,
                                 "memory": memory_of(renderer, config["method"])})
                 progress.update()
-            sspr_rt_sizes = {tuple(row["rt_size"]) for row in results
-                             if row["method"] == "sspr" and row["scene"] == scene_name and tuple(row["size"]) == size}
-            for rt_size in sorted(sspr_rt_sizes, reverse=True):
-                floor_pass.append({"scene": scene_name, "size": list(size), "rt_size": list(rt_size),
-                                   "ms": time_bandwidth_floor(floor, renderer, rt_size, plan)})
     floor.release()
 
     for subdivisions in plan.sphere_subdivisions:
@@ -205,7 +199,6 @@ def run(ctx, plan: Plan) -> dict:
         "statistic": "median per pass",
         "reference": "planar reflection at full size",
         "results": results,
-        "bandwidth_floor": floor_pass,
         "triangle_scaling": triangle_scaling,
         "crossover": crossovers(triangle_scaling),
         "resolution_scaling": resolution_scaling,
@@ -340,18 +333,16 @@ def report_markdown(data: dict, command: str) -> str:
 
 
 def _floor_section(data: dict) -> list[str]:
-    floors = {(row["scene"], tuple(row["size"]), tuple(row["rt_size"])): row["ms"] for row in data["bandwidth_floor"]}
     lines = ["## Against the bandwidth floor", "",
              "The floor pass reads the depth under each RT texel once and writes one uint per texel, at the "
-             "same RT size; the SSPR's time is all its passes (clear, project, pick for the exact encoding, "
-             "resolve). The target at RT scale 1: at most 3 times the floor.", "",
+             "same RT size, after each timed SSPR frame; the SSPR's time is all its passes (clear, project, "
+             "pick for the exact encoding, resolve). The target at RT scale 1: at most 3 times the floor.", "",
              "| scene | size | method | RT size | SSPR ms | floor ms | SSPR / floor |", "|---|---|---|---|---:|---:|---:|"]
     for row in data["results"]:
-        floor_ms = floors.get((row["scene"], tuple(row["size"]), tuple(row["rt_size"])))
-        if row["method"] == "sspr" and floor_ms:
+        if "floor_ms" in row:
             lines.append(f"| {row['scene']} | {row['size'][0]}x{row['size'][1]} | {row['label']} | "
                          f"{row['rt_size'][0]}x{row['rt_size'][1]} | {_number(row['reflection_ms'], 2)} | "
-                         f"{_number(floor_ms, 2)} | {_number(row['reflection_ms'] / floor_ms, 2)} |")
+                         f"{_number(row['floor_ms'], 2)} | {_number(row['reflection_ms'] / row['floor_ms'], 2)} |")
     return lines + [""]
 
 

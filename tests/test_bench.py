@@ -29,10 +29,10 @@ def test_quick_bench_writes_report_results_and_plots(tmp_path):
     assert triangles[0] < 20_000 and triangles[-1] > 200_000
     assert len(data["resolution_scaling"]) == 9
 
-    # The floor pass at every RT size an SSPR row ran at, and every row's memory at its RT size.
+    # The floor pass timed beside every SSPR row (and no other), and every row's memory at its RT size.
     sspr_rows = [row for row in data["results"] if row["method"] == "sspr"]
-    assert {tuple(row["rt_size"]) for row in data["bandwidth_floor"]} == {tuple(row["rt_size"]) for row in sspr_rows}
-    assert all(row["ms"] > 0 for row in data["bandwidth_floor"])
+    assert all(row["floor_ms"] > 0 for row in sspr_rows)
+    assert not any("floor_ms" in row for row in data["results"] if row["method"] != "sspr")
     for row in sspr_rows:
         layers = 2 if row["settings"].get("encoding") == "exact" else 1
         texels = row["rt_size"][0] * row["rt_size"][1]
