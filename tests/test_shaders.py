@@ -1,5 +1,6 @@
 """The shader loader: includes expanded once, defines after #version, errors that name files."""
 
+import itertools
 import shutil
 from pathlib import Path
 
@@ -8,6 +9,8 @@ import pytest
 
 from sspr_gl import resources
 from sspr_gl.gl import shaders
+from sspr_gl.params import ENCODINGS, PROJECTION_BUFFERS
+from sspr_gl.passes.sspr.targets import Layout
 
 DATA = Path(__file__).parent / "data"
 
@@ -23,11 +26,14 @@ def test_include_expands_once_and_defines_follow_version():
     assert "#include" not in source
 
 
-@pytest.mark.parametrize("exact", [0, 1])
-@pytest.mark.parametrize("ssbo", [0, 1])
-def test_every_shader_file_compiles(ctx, exact, ssbo):
+SSPR_VARIANTS = [Layout((1, 1), encoding, storage).defines()
+                 for encoding, storage in itertools.product(ENCODINGS, PROJECTION_BUFFERS)]
+
+
+@pytest.mark.parametrize("sspr_variant", SSPR_VARIANTS, ids=lambda defines: ",".join(map(str, defines.values())))
+def test_every_shader_file_compiles(ctx, sspr_variant):
     glsl = resources.glsl_dir()
-    variant = {"GROUP_SIZE": 8, "ENCODING_EXACT": exact, "PROJECTION_SSBO": ssbo}  # unused ones are harmless
+    variant = {"GROUP_SIZE": 8, **sspr_variant}  # the shaders that do not read them ignore them
     for path in sorted(glsl.glob("*.comp")):
         shaders.compute_shader(ctx, path.name, variant).release()
     for fragment in sorted(glsl.glob("*.frag")):
