@@ -61,6 +61,13 @@ class Renderer:
             self.methods[name] = REFLECTION_METHODS[name](self.ctx, self.scene_pass)
         return self.methods[name]
 
+    def keep_only_methods(self, names) -> None:
+        """Release the targets of every method not in `names`: a caller that switches method
+        (the viewer) keeps only the memory of what it still draws."""
+        for name, method in self.methods.items():
+            if name not in names:
+                method.release_targets()
+
     def draw(self, size: tuple[int, int], params: Params | None = None, camera: Camera | None = None,
              *, timer=None) -> FrameView:
         """Draw one frame at `size` (width, height) and read nothing back: for timing and for

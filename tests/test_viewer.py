@@ -12,6 +12,7 @@ from imgui_bundle import imgui, implot
 
 from sspr_gl.errors import UserError
 from sspr_gl.frame import Renderer
+from sspr_gl.gl.memory import held_memory
 from sspr_gl.gl.readback import read_rgba
 from sspr_gl.params import SPECS
 from sspr_gl.scene import load_scene
@@ -306,3 +307,19 @@ def test_switching_scenes_releases_the_old_renderer(viewer, ctx, monkeypatch, re
     assert counts[2:] == counts[:2]
     truth = renderers("default").render(SIZE).final[..., :3]
     np.testing.assert_array_equal(scene_part(image), scene_part(truth))  # nothing in use was collected
+
+
+def test_only_the_methods_a_view_draws_hold_memory(viewer):
+    """Switching method frees the old one's targets; the reference views keep the planar's."""
+    def holding():
+        return {name for name, method in viewer.renderer.methods.items() if held_memory(method)}
+
+    draw(viewer, (320, 200))
+    assert holding() == {"sspr"}
+    viewer.state.set_view("split")
+    draw(viewer, (320, 200))
+    assert holding() == {"sspr", "planar"}
+    viewer.state.set_view("final")
+    viewer.state.set("method", "ssr")
+    draw(viewer, (320, 200))
+    assert holding() == {"ssr"}

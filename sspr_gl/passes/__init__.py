@@ -5,7 +5,8 @@ scene) and gives one texture: premultiplied RGBA in the main camera's screen spa
 much reflection is there. The floor pass, the dump, the metrics and the bench treat them alike,
 so a new method is one new module and one entry here. Each is made as Method(ctx, scene_pass)
 and has `run(frame_targets, view, params, timer) -> texture`, `dump() -> dict` (its own arrays
-for buffers.npz) and `bench_settings` (the parameter changes the bench measures it at).
+for buffers.npz), `release_targets()` (its memory, until it runs again; its shaders stay) and
+`bench_settings` (the parameter changes the bench measures it at).
 """
 
 from .planar import PlanarReflection

@@ -43,16 +43,16 @@ class FloorPass:
         self.program["floor_color"].value = scene.floor.color
         self.program["noise_tile"].value = scene.floor.noise_tile
         self.vertex_array = ctx.vertex_array(self.program, [])
-        self.noise_path = None
+        self.noise_name = None
         self.noise: moderngl.Texture | None = None
 
     def _use_noise(self, params: Params):
-        path = params.noise_texture_path()
-        if path != self.noise_path:
+        # Compared by name, so that a frame looks nothing up on disk unless the name changed.
+        if params.noise_texture != self.noise_name:
+            noise = load_noise(self.ctx, params.noise_texture_path())  # first: a bad file keeps the old
             if self.noise is not None:
                 self.noise.release()
-            self.noise = load_noise(self.ctx, path)
-            self.noise_path = path
+            self.noise, self.noise_name = noise, params.noise_texture
 
     def run(self, targets: FrameTargets, view: FrameView, reflection: moderngl.Texture, params: Params):
         self._use_noise(params)

@@ -46,5 +46,10 @@ class PlanarReflection:
                 self.targets.framebuffer.clear(0.0, 0.0, 0.0, 0.0, depth=BACKGROUND_DEPTH)
         return self.targets.color
 
+    def release_targets(self):
+        if self.targets is not None:
+            self.targets.release()
+            self.targets = None
+
     def dump(self) -> dict[str, np.ndarray]:
         return {"mirror_depth": read_depth(self.targets.depth)}

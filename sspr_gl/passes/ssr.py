@@ -49,5 +49,10 @@ class ScreenSpaceRayMarch:
         self.ctx.memory_barrier(moderngl.TEXTURE_FETCH_BARRIER_BIT | moderngl.TEXTURE_UPDATE_BARRIER_BIT)
         return self.reflection
 
+    def release_targets(self):
+        if self.reflection is not None:
+            self.reflection.release()
+            self.reflection = None
+
     def dump(self) -> dict[str, np.ndarray]:
         return {}

@@ -44,6 +44,7 @@ class Views:
         """Render the frame at the framebuffer's size and show the state's view in it."""
         size = framebuffer.size
         view = state.shown_view
+        renderer.keep_only_methods({state.params.method, *(["planar"] if view in NEEDS_REFERENCE else [])})
         if view in NEEDS_REFERENCE:
             renderer.draw(size, state.params.replace(method="planar"), state.camera, timer=NoTimer())
             self.reference = remade(self.reference, size, lambda size: self.ctx.texture(size, 4))

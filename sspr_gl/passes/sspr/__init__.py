@@ -72,6 +72,11 @@ class SSPR:
                                 | moderngl.BUFFER_UPDATE_BARRIER_BIT)
         return self.targets.reflection
 
+    def release_targets(self):
+        if self.targets is not None:
+            self.targets.release()
+            self.targets = None
+
     def dump(self) -> dict[str, np.ndarray]:
         layers = self.targets.read_projection()
         if self.targets.layout.encoding == "seed":
