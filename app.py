@@ -13,7 +13,7 @@ import sys
 from pathlib import Path
 
 from sspr_gl import params as params_module
-from sspr_gl.cli import EXIT_BAD_INPUT, _positive_int, _size
+from sspr_gl.cli import EXIT_BAD_INPUT, positive_int_argument, size_argument
 from sspr_gl.errors import UserError
 from sspr_gl.scene import load_scene
 from sspr_gl.viewer.state import ViewerState
@@ -24,13 +24,13 @@ def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="app.py", description="The sspr-gl viewer (glfw, imgui).")
     parser.add_argument("scene", nargs="?", metavar="SCENE",
                         help="a shipped scene's name (default, hall, dense) or a path to a .toml file")
-    parser.add_argument("--size", type=_size, default=(1280, 720), metavar="WxH",
+    parser.add_argument("--size", type=size_argument, default=(1280, 720), metavar="WxH",
                         help="window size in pixels (default 1280x720)")
     parser.add_argument("--preset", type=Path, metavar="FILE",
                         help="start from a preset (parameters and camera, as the viewer saves them)")
     parser.add_argument("--set", action="append", default=[], metavar="name=value", dest="assignments",
                         help="set a parameter (repeatable): " + ", ".join(params_module.SPECS))
-    parser.add_argument("--frames", type=_positive_int, metavar="N", help="draw N frames, then exit")
+    parser.add_argument("--frames", type=positive_int_argument, metavar="N", help="draw N frames, then exit")
     parser.add_argument("--screenshot", type=Path, metavar="PNG",
                         help="with --frames: write the last frame, UI included, to this PNG")
     return parser

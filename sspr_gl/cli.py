@@ -38,7 +38,7 @@ from .timing import timer_for
 EXIT_BAD_INPUT = 2
 
 
-def _size(text: str) -> tuple[int, int]:
+def size_argument(text: str) -> tuple[int, int]:
     try:
         width, height = (int(part) for part in text.lower().split("x"))
     except ValueError:
@@ -58,7 +58,7 @@ def _vec3(text: str) -> tuple[float, float, float]:
     return values
 
 
-def _positive_int(text: str) -> int:
+def positive_int_argument(text: str) -> int:
     try:
         value = int(text)
     except ValueError:
@@ -94,7 +94,7 @@ def build_parser() -> argparse.ArgumentParser:
                         help="a shipped scene's name (default, hall, dense) or a path to a .toml file; "
                              "default: default")
     render.add_argument("--out", required=True, type=Path, metavar="DIR", help="output directory")
-    render.add_argument("--size", type=_size, default=(1280, 720), metavar="WxH",
+    render.add_argument("--size", type=size_argument, default=(1280, 720), metavar="WxH",
                         help="image size in pixels (default 1280x720)")
     render.add_argument("--preset", type=Path, metavar="FILE",
                         help="apply a preset (a TOML of camera and parameters, as the viewer saves and "
@@ -118,11 +118,11 @@ def build_parser() -> argparse.ArgumentParser:
                                             "results.json, speed_vs_error.png and scaling.png.")
     bench.add_argument("--scenes", nargs="+", metavar="SCENE",
                        help="scenes to measure (default: default hall dense; with --quick: default hall)")
-    bench.add_argument("--sizes", nargs="+", type=_size, metavar="WxH",
+    bench.add_argument("--sizes", nargs="+", type=size_argument, metavar="WxH",
                        help="image sizes (default: 640x360 1280x720; with --quick: 320x180)")
     bench.add_argument("--quick", action="store_true",
                        help="fewer runs, scenes, sizes and triangle counts: a couple of minutes on a CPU")
-    bench.add_argument("--runs", type=_positive_int, metavar="N",
+    bench.add_argument("--runs", type=positive_int_argument, metavar="N",
                        help="timed frames per configuration (default 15; with --quick 3)")
     bench.add_argument("--out", required=True, type=Path, metavar="DIR", help="output directory")
     _add_gl_backend(bench)
@@ -145,10 +145,10 @@ def build_parser() -> argparse.ArgumentParser:
     tuner.add_argument("scene", nargs="?", metavar="SCENE",
                        help="a shipped scene's name or a path to a .toml file; default: default")
     tuner.add_argument("--out", required=True, type=Path, metavar="DIR", help="output directory")
-    tuner.add_argument("--size", type=_size, default=(1280, 720), metavar="WxH",
+    tuner.add_argument("--size", type=size_argument, default=(1280, 720), metavar="WxH",
                        help="image size in pixels (default 1280x720)")
     views = tuner.add_mutually_exclusive_group()
-    views.add_argument("--cameras", type=_positive_int, default=5, metavar="N",
+    views.add_argument("--cameras", type=positive_int_argument, default=5, metavar="N",
                        help="the scene's camera and N - 1 views around it (orbit, height and pitch, "
                             "from --seed; default 5)")
     views.add_argument("--camera-file", type=Path, metavar="FILE",
@@ -160,7 +160,7 @@ def build_parser() -> argparse.ArgumentParser:
     budget.add_argument("--budget-fraction", type=float, metavar="F",
                         help="a budget relative to the machine: F times the scene pass's time, measured "
                              "in the same run (e.g. 0.5)")
-    tuner.add_argument("--trials", type=_positive_int, default=100, metavar="N", help="trials (default 100)")
+    tuner.add_argument("--trials", type=positive_int_argument, default=100, metavar="N", help="trials (default 100)")
     tuner.add_argument("--params", metavar="a,b,...",
                        help="the parameters to search, comma-separated (default: " + ", ".join(tune.DEFAULT_SEARCH) + ")")
     tuner.add_argument("--seed", type=int, default=0, metavar="N",
