@@ -33,8 +33,8 @@ def test_frames_make_no_gpu_objects(renderers, creations):
 
 
 @pytest.mark.parametrize("change, made", [
-    ({"encoding": "exact"}, ["compute_shader"] * 4 + ["texture", "texture_array"]),
-    ({"projection_buffer": "ssbo"}, ["buffer"] + ["compute_shader"] * 3 + ["texture"]),
+    ({"encoding": "exact"}, ["compute_shader"] * 3 + ["texture", "texture_array"]),
+    ({"projection_buffer": "ssbo"}, ["buffer"] + ["compute_shader"] * 2 + ["texture"]),
 ])
 def test_an_sspr_variant_compiles_and_allocates_once(ctx, creations, change, made):
     """Its shaders once, its layout of the projection buffer (and only that) when it is chosen."""

@@ -9,7 +9,7 @@ from scipy import ndimage
 from mirror_math import mirror, polygon_mask, project, rt_sources, smoothstep
 from sspr_gl.errors import UserError
 from sspr_gl.frame import Renderer
-from sspr_gl.params import ENCODINGS
+from sspr_gl.params import ENCODINGS, PROJECTION_BUFFERS
 from sspr_gl.passes.sspr import rt_size
 from sspr_gl.passes.sspr.targets import EMPTY_HASH
 from sspr_gl.scene import Camera, load_scene
@@ -252,3 +252,20 @@ def test_a_rolled_camera_keeps_the_box_in_front_with_the_exact_encoding(ctx, wri
         box_image = ndimage.binary_erosion(mirrored_face_mask(frame), np.ones((3, 3), bool))
         red = frame.reflection[box_image][:, 0] > 0.5
         assert red.all() if box_wins else red.mean() < 0.5, encoding
+
+
+@pytest.mark.parametrize("encoding", ENCODINGS)
+@pytest.mark.parametrize("storage", PROJECTION_BUFFERS)
+def test_a_frame_keeps_nothing_of_the_frame_before(ctx, renderers, encoding, storage):
+    """Clear empties every layer: a frame after another view is the frame a fresh renderer makes."""
+    scene = renderers("default").scene
+    params = scene.params.replace(rt_scale=2, encoding=encoding, projection_buffer=storage)
+    other = Camera(position=(3.0, 0.8, 2.0), target=(-1.0, 0.4, 0.0))
+    used = Renderer(ctx, scene)
+    used.render((120, 80), params, camera=other, dump=True)
+    after = used.render((120, 80), params, dump=True)
+    fresh = Renderer(ctx, scene).render((120, 80), params, dump=True)
+    written = fresh.buffers["source"][..., 0] >= 0
+    assert written.any() and not written.all()  # empty texels are empty, not left as allocated
+    for key in fresh.buffers:
+        assert np.array_equal(after.buffers[key], fresh.buffers[key]), key

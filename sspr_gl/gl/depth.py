@@ -8,16 +8,14 @@ with a [0, 1] clip range gives every distance about the same relative precision,
 
 moderngl makes neither a float depth texture nor the [0, 1] clip range, so two raw GL calls
 do: glTexImage2D re-specifies a moderngl depth texture as GL_DEPTH_COMPONENT32F, and
-glClipControl(GL_LOWER_LEFT, GL_ZERO_TO_ONE) makes NDC z the stored depth. Their addresses come
-from whichever platform library (EGL, GLX, OSMesa) holds the current context.
+glClipControl(GL_LOWER_LEFT, GL_ZERO_TO_ONE) makes NDC z the stored depth (gl/raw.py).
 """
 
 import ctypes
-from functools import cache
 
 import moderngl
 
-from ..errors import UserError
+from .raw import gl_function
 
 NEAR_DEPTH = 1.0
 BACKGROUND_DEPTH = 0.0  # the clear value: the far plane, where nothing was drawn
@@ -30,37 +28,10 @@ GL_FLOAT = 0x1406
 GL_LOWER_LEFT = 0x8CA1
 GL_ZERO_TO_ONE = 0x935F
 
-# (library, its current-context query, its GetProcAddress), tried in turn.
-PLATFORMS = (
-    ("libEGL.so.1", "eglGetCurrentContext", "eglGetProcAddress"),
-    ("libGL.so.1", "glXGetCurrentContext", "glXGetProcAddressARB"),
-    ("libOSMesa.so.8", "OSMesaGetCurrentContext", "OSMesaGetProcAddress"),
-)
-
-
-@cache
-def _gl_function(name: str, *argtypes):
-    for library_name, current_query, get_address in PLATFORMS:
-        try:
-            library = ctypes.CDLL(library_name)
-        except OSError:
-            continue
-        current = getattr(library, current_query)
-        current.restype = ctypes.c_void_p
-        if not current():
-            continue
-        lookup = getattr(library, get_address)
-        lookup.restype, lookup.argtypes = ctypes.c_void_p, [ctypes.c_char_p]
-        address = lookup(name.encode())
-        if address:
-            return ctypes.CFUNCTYPE(None, *argtypes)(address)
-    raise UserError(f"the current OpenGL context offers no {name} (reversed-Z depth needs "
-                    f"OpenGL 4.5 or ARB_clip_control)")
-
 
 def use_reversed_z(ctx: moderngl.Context) -> None:
     """Make clip-space z in [0, 1] the stored depth, and nearer mean larger, for the whole context."""
-    _gl_function("glClipControl", ctypes.c_uint, ctypes.c_uint)(GL_LOWER_LEFT, GL_ZERO_TO_ONE)
+    gl_function("glClipControl", ctypes.c_uint, ctypes.c_uint)(GL_LOWER_LEFT, GL_ZERO_TO_ONE)
     ctx.depth_func = DEPTH_FUNC
 
 
@@ -68,8 +39,8 @@ def float_depth_texture(ctx: moderngl.Context, size: tuple[int, int]) -> moderng
     """A depth texture with 32-bit float storage, sampled as plain depth values (no compare)."""
     texture = ctx.depth_texture(size)
     texture.use(0)
-    _gl_function("glTexImage2D", ctypes.c_uint, ctypes.c_int, ctypes.c_int, ctypes.c_int, ctypes.c_int,
-                 ctypes.c_int, ctypes.c_uint, ctypes.c_uint, ctypes.c_void_p)(
+    gl_function("glTexImage2D", ctypes.c_uint, ctypes.c_int, ctypes.c_int, ctypes.c_int, ctypes.c_int,
+                ctypes.c_int, ctypes.c_uint, ctypes.c_uint, ctypes.c_void_p)(
         GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT32F, size[0], size[1], 0, GL_DEPTH_COMPONENT, GL_FLOAT, None)
     texture.compare_func = ""  # with compare on, reads are undefined
     texture.filter = (moderngl.NEAREST, moderngl.NEAREST)

@@ -7,10 +7,11 @@ the projection buffer holds (glsl/sspr_hash.glsl; Pick runs for the exact encodi
 `projection_buffer` where it lives (an image or a storage buffer, glsl/sspr_projection.glsl).
 
 Memory barriers follow from what each pass wrote and how the next one reads it. Every pass
-after Clear reads or min-combines the projection buffer that the pass before it wrote, through
-image or buffer loads and atomics, so each is preceded by the barrier for that storage:
-SHADER_IMAGE_ACCESS for the image, SHADER_STORAGE for the buffer; the reflection is an image in
-both, and Resolve's stores must land after Clear's, so SHADER_IMAGE_ACCESS is always set. After
+after Clear (the driver's clears, see clear.py) reads or min-combines the projection buffer that
+the pass before it wrote, through image or buffer loads and atomics, so each is preceded by the
+barrier for that storage: SHADER_IMAGE_ACCESS for the image, SHADER_STORAGE for the buffer; the
+reflection is an image in both, and Resolve's stores must land after Clear's, so
+SHADER_IMAGE_ACCESS is always set. After
 Resolve, the floor pass samples the reflection (TEXTURE_FETCH) and a dump reads both back
 (TEXTURE_UPDATE, BUFFER_UPDATE). The scene pass draws colour and depth through a framebuffer
 before Project and Resolve sample them; GL orders framebuffer writes before later texture
@@ -40,7 +41,7 @@ class SSPR:
 
     def __init__(self, ctx: moderngl.Context, scene_pass):  # reads colour and depth only, not the scene
         self.ctx = ctx
-        self.clear = ClearPass(ctx)
+        self.clear = ClearPass()
         self.project = ProjectPass(ctx)
         self.pick = PickPass(ctx)
         self.resolve = ResolvePass(ctx)

@@ -1,23 +1,44 @@
-"""SSPR Clear (glsl/sspr_clear.comp).
+"""SSPR Clear: the driver's own clears, not a compute pass.
 
 Reads: nothing.
 Writes: every layer of targets.projection <- the empty value 0xFFFFFFFF (the passes after it
         keep minimums); targets.reflection <- (0, 0, 0, 0).
+
+glClearTexImage (the image) and glClearBufferData (the storage buffer) fill memory at the
+driver's speed: on llvmpipe about 30 times faster than a compute shader storing the same value
+(0.15 against 5.5 ms at 1024x1024), which made Clear as dear as the bandwidth floor itself.
+Like a compute pass's stores, they are ordered before the later passes' image and buffer
+accesses by the barrier SSPR issues after them.
 """
 
-import moderngl
+import ctypes
 
-from ..compute import ShaderVariants, dispatch
-from .targets import SSPRTargets
+from ...gl.raw import gl_function
+from .targets import EMPTY_HASH, SSPRTargets
+
+GL_SHADER_STORAGE_BUFFER = 0x90D2
+GL_R32UI = 0x8236
+GL_RED_INTEGER = 0x8D94
+GL_RGBA = 0x1908
+GL_UNSIGNED_INT = 0x1405
+GL_UNSIGNED_BYTE = 0x1401
+
+EMPTY = ctypes.c_uint32(EMPTY_HASH)
+
+
+def _clear_texture(texture, data_format: int, data_type: int, value) -> None:
+    """Every texel (every layer) of `texture` to `value` (NULL: zero)."""
+    gl_function("glClearTexImage", ctypes.c_uint, ctypes.c_int, ctypes.c_uint, ctypes.c_uint, ctypes.c_void_p)(
+        texture.glo, 0, data_format, data_type, value)
 
 
 class ClearPass:
-    def __init__(self, ctx: moderngl.Context):
-        self.shaders = ShaderVariants(ctx, "sspr_clear.comp")
-
     def run(self, targets: SSPRTargets):
-        shader = self.shaders(targets.layout.defines())
-        shader["rt_size"].value = targets.size
-        targets.bind_projection()
-        targets.reflection.bind_to_image(1, read=False, write=True)
-        dispatch(shader, targets.size)
+        if targets.layout.storage == "ssbo":
+            targets.projection.bind_to_storage_buffer(0)  # glClearBufferData clears the bound buffer
+            gl_function("glClearBufferData", ctypes.c_uint, ctypes.c_uint, ctypes.c_uint, ctypes.c_uint,
+                        ctypes.c_void_p)(GL_SHADER_STORAGE_BUFFER, GL_R32UI, GL_RED_INTEGER, GL_UNSIGNED_INT,
+                                         ctypes.byref(EMPTY))
+        else:
+            _clear_texture(targets.projection, GL_RED_INTEGER, GL_UNSIGNED_INT, ctypes.byref(EMPTY))
+        _clear_texture(targets.reflection, GL_RGBA, GL_UNSIGNED_BYTE, None)

@@ -1,0 +1,38 @@
+"""The few GL functions moderngl does not wrap, called through ctypes.
+
+Their addresses come from whichever platform library (EGL, GLX, OSMesa) holds the current
+context, so the same call works headless, in the viewer's window and on OSMesa.
+"""
+
+import ctypes
+from functools import cache
+
+from ..errors import UserError
+
+# (library, its current-context query, its GetProcAddress), tried in turn.
+PLATFORMS = (
+    ("libEGL.so.1", "eglGetCurrentContext", "eglGetProcAddress"),
+    ("libGL.so.1", "glXGetCurrentContext", "glXGetProcAddressARB"),
+    ("libOSMesa.so.8", "OSMesaGetCurrentContext", "OSMesaGetProcAddress"),
+)
+
+
+@cache
+def gl_function(name: str, *argtypes):
+    """The GL function `name` of the current context, taking `argtypes` and returning nothing."""
+    for library_name, current_query, get_address in PLATFORMS:
+        try:
+            library = ctypes.CDLL(library_name)
+        except OSError:
+            continue
+        current = getattr(library, current_query)
+        current.restype = ctypes.c_void_p
+        if not current():
+            continue
+        lookup = getattr(library, get_address)
+        lookup.restype, lookup.argtypes = ctypes.c_void_p, [ctypes.c_char_p]
+        address = lookup(name.encode())
+        if address:
+            return ctypes.CFUNCTYPE(None, *argtypes)(address)
+    raise UserError(f"the current OpenGL context offers no {name} (sspr-gl needs OpenGL 4.5, or "
+                    f"4.3 with ARB_clip_control and ARB_clear_texture)")
