@@ -1,8 +1,8 @@
-// Screen <-> world for the main camera. uv in [0, 1] from the bottom left; depth as stored in the
-// reversed-Z depth buffer (sspr_gl/gl/depth.py): NDC z itself, 1 at the near plane, 0 at the far.
-vec3 world_from_depth(mat4 inv_view_proj, vec2 uv, float depth) {
-    vec4 position = inv_view_proj * vec4(uv * 2.0 - 1.0, depth, 1.0);
-    return position.xyz / position.w;
+// Screen -> homogeneous NDC for the main camera. uv in [0, 1] from the bottom left; depth as
+// stored in the reversed-Z depth buffer (sspr_gl/gl/depth.py): NDC z itself, 1 at the near
+// plane, 0 at the far.
+vec4 ndc_from_depth(vec2 uv, float depth) {
+    return vec4(uv * 2.0 - 1.0, depth, 1.0);
 }
 
 // The depth buffer's clear value, the far plane: nothing was drawn there.

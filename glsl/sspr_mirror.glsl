@@ -1,15 +1,19 @@
 // Where a source texel's mirror image lands: the math Project and Pick share, so that both find
 // the same height and the same footprint for a source, to the bit.
 //
-// Positions are camera-relative (world minus the camera's position) and heights are measured
-// from the plane through `camera_height` (computed in double precision on the CPU), so a world
-// far from the origin reflects as precisely as one at it.
+// The mirror is one linear map of homogeneous NDC: unproject, reflect about the plane, project
+// again, composed on the CPU in double precision (FrameView.mirror_clip_from_ndc), so a source
+// costs one matrix product where it would cost two and a divide. The height comes from two rows
+// of the unprojection, camera-relative (world minus the camera's position) with the camera's
+// height above the plane added in double precision, so a world far from the origin reflects as
+// precisely as one at it.
 #include "screen.glsl"
 
 layout(binding = 0) uniform sampler2D scene_depth;  // full size
-uniform mat4 clip_from_camera;   // proj @ (view without its translation)
-uniform mat4 camera_from_clip;   // its inverse
-uniform float camera_height;     // camera y - plane y, > 0 (Project does not run otherwise)
+uniform mat4 mirror_clip_from_ndc;  // proj @ view @ mirror @ inverse(proj @ view), camera-relative
+uniform vec4 camera_y_from_ndc;     // row y of inverse(proj @ view without its translation)
+uniform vec4 camera_w_from_ndc;     // row w of it
+uniform float camera_height;        // camera y - plane y, > 0 (Project does not run otherwise)
 uniform float camera_forward_y;
 uniform float lr_stretch_threshold;
 uniform float lr_stretch_intensity;
@@ -24,11 +28,11 @@ bool mirror_footprint(ivec2 source, ivec2 rt_size, out float height, out ivec2 c
     float depth = texelFetch(scene_depth, depth_texel, 0).r;
     if (is_background(depth)) return false;
 
-    vec3 position = world_from_depth(camera_from_clip, (vec2(depth_texel) + 0.5) / vec2(full_size), depth);
-    height = position.y + camera_height;
+    vec4 ndc_point = ndc_from_depth((vec2(depth_texel) + 0.5) / vec2(full_size), depth);
+    height = dot(camera_y_from_ndc, ndc_point) / dot(camera_w_from_ndc, ndc_point) + camera_height;
     if (height <= 0.0) return false;  // at or under the plane: no mirror ever shows it
 
-    vec4 clip = clip_from_camera * vec4(position.x, -height - camera_height, position.z, 1.0);
+    vec4 clip = mirror_clip_from_ndc * ndc_point;
     if (clip.w <= 0.0) return false;  // the mirror image is behind the camera
     vec2 ndc = clip.xy / clip.w;
 

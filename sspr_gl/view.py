@@ -48,6 +48,14 @@ class FrameView:
         return np.linalg.inv(self.clip_from_camera)
 
     @property
+    def mirror_clip_from_ndc(self) -> np.ndarray:
+        """Homogeneous NDC of a point -> clip coordinates of its mirror image about the plane, in
+        camera-relative coordinates, where the mirror is y -> -y - 2 * camera_height."""
+        mirror = np.diag([1.0, -1.0, 1.0, 1.0])
+        mirror[1, 3] = -2.0 * self.camera_height
+        return self.clip_from_camera @ mirror @ self.camera_from_clip
+
+    @property
     def camera_height(self) -> float:
         """The camera's height above the plane, in double precision."""
         return float(self.camera.position[1]) - self.plane_y

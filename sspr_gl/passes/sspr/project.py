@@ -18,8 +18,9 @@ from .targets import SSPRTargets
 def mirror_uniforms(view: FrameView, params: Params) -> dict:
     """What glsl/sspr_mirror.glsl and glsl/sspr_fade.glsl read: Project and Pick set the same."""
     return {
-        "clip_from_camera": upload_matrix(view.clip_from_camera),
-        "camera_from_clip": upload_matrix(view.camera_from_clip),
+        "mirror_clip_from_ndc": upload_matrix(view.mirror_clip_from_ndc),
+        "camera_y_from_ndc": tuple(view.camera_from_clip[1]),
+        "camera_w_from_ndc": tuple(view.camera_from_clip[3]),
         "camera_height": view.camera_height,
         "camera_forward_y": view.camera.forward[1],
         "lr_stretch_threshold": params.lr_stretch_threshold,
