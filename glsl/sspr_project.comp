@@ -22,7 +22,10 @@ void main() {
 #endif
     for (int y = 0; y < 2; ++y) {
         for (int x = 0; x < 2; ++x) {
-            projection_min(clamp(corner + ivec2(x, y), ivec2(0), rt_size - 1), 0, key);
+            ivec2 texel = clamp(corner + ivec2(x, y), ivec2(0), rt_size - 1);
+            // Values only fall, so a load that already shows a key as low proves the atomic
+            // would change nothing, however stale it is; neighbouring sources share most texels.
+            if (projection_load(texel, 0) > key) projection_min(texel, 0, key);
         }
     }
 }
