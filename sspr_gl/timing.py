@@ -21,6 +21,7 @@ from contextlib import contextmanager
 
 import moderngl
 
+from .gl import raw
 from .gl.context import is_software_renderer
 
 
@@ -112,7 +113,7 @@ def cpu_side_per_frame(draw, frames: int) -> dict:
     """The Python work of `frames` calls of `draw` (warm frames, no timer), under cProfile.
 
     Every call into moderngl's C extension (module `mgl`: uniform writes, binds, dispatches,
-    draws) is counted as GL time: on a software renderer the GPU work runs inside those calls
+    draws) and every raw GL call (gl/raw.py: the driver's clears) is counted as GL time: on a software renderer the GPU work runs inside those calls
     and cannot be told apart from the driver's own CPU cost, so it is all left out. What is left,
     the time spent in Python frames and in other C calls (numpy), is the per-frame CPU cost of
     the renderer's own code; the profiler's overhead makes it an upper bound, and so do the
@@ -129,7 +130,7 @@ def cpu_side_per_frame(draw, frames: int) -> dict:
     for (file, _, function), (_, calls, own_s, _, _) in pstats.Stats(profile).stats.items():
         total_s += own_s
         calls_made += calls
-        if file == "~" and "'mgl." in function:
+        if file == "~" and "'mgl." in function or file == raw.__file__:
             gl_s += own_s
         elif file.endswith(("moderngl/__init__.py", "moderngl\\__init__.py")) and function in GL_OBJECT_MAKERS:
             made += calls

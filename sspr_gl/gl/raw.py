@@ -17,6 +17,14 @@ PLATFORMS = (
 )
 
 
+def _python_frame(function):
+    def call(*args):
+        # A Python frame of its own, so that a profiler can tell time inside GL from the caller's
+        # Python (timing.cpu_side_per_frame): ctypes calls show as neither.
+        function(*args)
+    return call
+
+
 @cache
 def gl_function(name: str, *argtypes):
     """The GL function `name` of the current context, taking `argtypes` and returning nothing."""
@@ -33,6 +41,6 @@ def gl_function(name: str, *argtypes):
         lookup.restype, lookup.argtypes = ctypes.c_void_p, [ctypes.c_char_p]
         address = lookup(name.encode())
         if address:
-            return ctypes.CFUNCTYPE(None, *argtypes)(address)
+            return _python_frame(ctypes.CFUNCTYPE(None, *argtypes)(address))
     raise UserError(f"the current OpenGL context offers no {name} (sspr-gl needs OpenGL 4.5, or "
                     f"4.3 with ARB_clip_control and ARB_clear_texture)")
