@@ -22,9 +22,9 @@ import numpy as np
 from skimage.metrics import structural_similarity
 
 from .frame import Frame, Renderer
-from .passes.planar import mirror_matrix
 from .gl.depth import BACKGROUND_DEPTH, NEAR_DEPTH
 from .scene import Floor
+from .view import mirror_matrix
 
 # How far (relative to its distance from the eye) the point the main depth buffer holds may be
 # from the mirror's world point and still count as that point: wide enough for a surface's slope

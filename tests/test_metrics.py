@@ -9,7 +9,7 @@ from scipy import ndimage
 
 from sspr_gl import metrics
 from sspr_gl.frame import Renderer
-from sspr_gl.passes.planar import mirror_matrix
+from sspr_gl.view import mirror_matrix
 from sspr_gl.scene import load_scene
 
 

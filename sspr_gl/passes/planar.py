@@ -14,16 +14,9 @@ import numpy as np
 from ..gl.depth import BACKGROUND_DEPTH
 from ..gl.readback import read_depth
 from ..params import Params
-from ..view import FrameView
+from ..view import FrameView, mirror_matrix
 from .scene_pass import ScenePass
 from .targets import FrameTargets, remade
-
-
-def mirror_matrix(plane_y: float) -> np.ndarray:
-    """The reflection about the plane y = plane_y, for column vectors."""
-    mirror = np.diag([1.0, -1.0, 1.0, 1.0])
-    mirror[1, 3] = 2.0 * plane_y
-    return mirror
 
 
 class PlanarReflection:

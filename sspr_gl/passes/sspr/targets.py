@@ -67,7 +67,6 @@ def decode_exact_sources(packed: np.ndarray) -> np.ndarray:
 class SSPRTargets:
     def __init__(self, ctx: moderngl.Context, layout: Layout):
         self.layout = layout
-        self.size = layout.size
         width, height = layout.size
         _check_fits(ctx, layout)
         if layout.storage == "ssbo":
@@ -75,6 +74,10 @@ class SSPRTargets:
         else:
             self.projection = ctx.texture_array((width, height, layout.layers), 1, dtype="u4")  # r32ui
         self.reflection = reflection_texture(ctx, layout.size)
+
+    @property
+    def size(self) -> tuple[int, int]:
+        return self.layout.size
 
     def bind_projection(self):
         """To binding 0, where glsl/sspr_projection.glsl looks for it."""
