@@ -13,8 +13,8 @@ import sys
 from pathlib import Path
 
 from sspr_gl import params as params_module
-from sspr_gl.cli import EXIT_BAD_INPUT, positive_int_argument, size_argument
-from sspr_gl.errors import UserError
+from sspr_gl.cli import positive_int_argument, size_argument
+from sspr_gl.errors import exit_status
 from sspr_gl.scene import load_scene
 from sspr_gl.viewer.state import ViewerState
 from sspr_gl.viewer.window import run
@@ -41,17 +41,14 @@ def main(argv=None) -> int:
     args = parser.parse_args(argv)
     if args.screenshot is not None and args.frames is None:
         parser.error("--screenshot needs --frames")
-    try:
+    def view():
         state = ViewerState.of(load_scene(args.scene))
         if args.preset is not None:
             state.load_preset(args.preset)
         for assignment in args.assignments:
             state.set_text(assignment, Path.cwd())
         run(state, args.size, args.frames, args.screenshot)
-    except UserError as error:
-        print(f"app.py: error: {error}", file=sys.stderr)
-        return EXIT_BAD_INPUT
-    return 0
+    return exit_status("app.py", view)
 
 
 if __name__ == "__main__":

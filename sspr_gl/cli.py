@@ -27,7 +27,7 @@ from pathlib import Path
 
 from . import bench, hardcases, metrics, tune
 from . import params as params_module
-from .errors import UserError
+from .errors import UserError, exit_status
 from .frame import Frame, Renderer
 from .gl.context import BACKEND_VARIABLE, BACKENDS, create_headless_context, renderer_info
 from .output import save_npz, unpremultiply, write_outputs, write_png
@@ -35,7 +35,6 @@ from .preset import load_preset
 from .scene import load_scene
 from .timing import timer_for
 
-EXIT_BAD_INPUT = 2
 
 
 def size_argument(text: str) -> tuple[int, int]:
@@ -291,12 +290,7 @@ def main(argv: list[str] | None = None) -> int:
     argv = sys.argv[1:] if argv is None else argv
     args = build_parser().parse_args(argv)
     args.command_line = shlex.join(["sspr", *argv])
-    try:
-        args.run(args)
-    except UserError as error:
-        print(f"sspr: error: {error}", file=sys.stderr)
-        return EXIT_BAD_INPUT
-    return 0
+    return exit_status("sspr", lambda: args.run(args))
 
 
 if __name__ == "__main__":
