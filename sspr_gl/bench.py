@@ -30,6 +30,7 @@ from . import metrics
 from .frame import Renderer
 from .gl.context import renderer_info
 from .gl.memory import held_memory
+from .output import table_number
 from .passes import REFLECTION_METHODS
 from .passes.bandwidth_floor import BandwidthFloor
 from .passes.targets import scaled_size
@@ -258,12 +259,6 @@ def _mib(rows) -> str:
     return f"{sum(row['bytes'] for row in rows) / 2**20:.2f}"
 
 
-def _number(value, digits=3) -> str:
-    if value is None:
-        return "-"
-    return f"{value:.{digits}f}" if abs(value) < 1000 else f"{value:.0f}"
-
-
 def report_markdown(data: dict, command: str) -> str:
     device = data["device"]
     lines = [
@@ -286,10 +281,10 @@ def report_markdown(data: dict, command: str) -> str:
         m = row["metrics"]
         lines.append(
             f"| {row['scene']} | {row['size'][0]}x{row['size'][1]} | {row['label']} | "
-            f"{_number(row['reflection_ms'], 2)} | {_number(row['frame_ms'], 2)} | {_number(m['coverage'])} | "
-            f"{_number(m['holes'])} | {_number(m['leak'])} | {_number(m['rmse_available'], 4)} | "
-            f"{_number(m['psnr_available'], 1)} | {_number(m['rmse_floor'], 4)} | {_number(m['flip'], 4)} | "
-            f"{_number(m['ssim'])} |")
+            f"{table_number(row['reflection_ms'], 2)} | {table_number(row['frame_ms'], 2)} | {table_number(m['coverage'])} | "
+            f"{table_number(m['holes'])} | {table_number(m['leak'])} | {table_number(m['rmse_available'], 4)} | "
+            f"{table_number(m['psnr_available'], 1)} | {table_number(m['rmse_floor'], 4)} | {table_number(m['flip'], 4)} | "
+            f"{table_number(m['ssim'])} |")
     lines += ["", "![speed against error](speed_vs_error.png)", ""]
     lines += _floor_section(data) + _memory_section(data)
     lines += ["## Cost as the scene grows", "",
@@ -298,8 +293,8 @@ def report_markdown(data: dict, command: str) -> str:
               "|---|---:|" + "---:|" * (len(_labels(data["triangle_scaling"])) + 1)]
     for (size, triangles), rows in sorted(_grouped_by(data["triangle_scaling"],
                                                       lambda row: (tuple(row["size"]), row["triangles"]))):
-        lines.append(f"| {size[0]}x{size[1]} | {triangles} | " + " | ".join(_number(r["reflection_ms"], 2) for r in rows)
-                     + f" | {_number(rows[0]['passes_ms']['scene'], 2)} |")
+        lines.append(f"| {size[0]}x{size[1]} | {triangles} | " + " | ".join(table_number(r["reflection_ms"], 2) for r in rows)
+                     + f" | {table_number(rows[0]['passes_ms']['scene'], 2)} |")
     lines += ["", "SSPR time at the most triangles over its time at the fewest (the target: at most 1.15), the "
               "same for the planar re-render, and the triangle count from which SSPR is the cheaper "
               "(log-log interpolation between the measured counts):", "",
@@ -309,8 +304,8 @@ def report_markdown(data: dict, command: str) -> str:
         cheaper = (f"from {row['crossover_triangles']:,.0f} triangles" if row["sspr_cheaper"] == "from crossover"
                    else {"from the start": f"at every count (from {low} or fewer)", "never": "never in range"}[
                        row["sspr_cheaper"]])
-        lines.append(f"| {row['size'][0]}x{row['size'][1]} | {low}..{high} | {_number(row['sspr_growth'], 2)} | "
-                     f"{_number(row['planar_growth'], 2)} | {cheaper} |")
+        lines.append(f"| {row['size'][0]}x{row['size'][1]} | {low}..{high} | {table_number(row['sspr_growth'], 2)} | "
+                     f"{table_number(row['planar_growth'], 2)} | {cheaper} |")
     lines += ["", "## Cost as the resolution grows", "",
               "| size | " + " | ".join(f"{label} ms (ns/pixel)" for label in _labels(data["resolution_scaling"]))
               + " |",
@@ -318,16 +313,16 @@ def report_markdown(data: dict, command: str) -> str:
     for _, rows in sorted(_grouped_by(data["resolution_scaling"], lambda row: row["pixels"])):
         size = rows[0]["size"]
         lines.append(f"| {size[0]}x{size[1]} | " + " | ".join(
-            f"{_number(r['reflection_ms'], 2)} ({_number(r['reflection_ns_per_pixel'], 1)})" for r in rows) + " |")
+            f"{table_number(r['reflection_ms'], 2)} ({table_number(r['reflection_ns_per_pixel'], 1)})" for r in rows) + " |")
     lines += ["", "SSPR (seed encoding, image) ns per RT texel, and as a multiple of RT scale 1's (the target: "
               "at most 1.5 at scales 2 and 4):", "",
               "| scene | size | rt_scale 1 ns/texel | rt_scale 2 ns/texel (x) | rt_scale 4 ns/texel (x) |",
               "|---|---|---:|---:|---:|"]
     for row in per_rt_texel(data["results"]):
-        cells = [f"{_number(row['ns_per_texel'][scale], 1)} ({_number(row['ratio_to_scale_1'][scale], 2)})"
+        cells = [f"{table_number(row['ns_per_texel'][scale], 1)} ({table_number(row['ratio_to_scale_1'][scale], 2)})"
                  if scale in row["ns_per_texel"] else "-" for scale in (2, 4)]
         lines.append(f"| {row['scene']} | {row['size'][0]}x{row['size'][1]} | "
-                     f"{_number(row['ns_per_texel'][1], 1)} | " + " | ".join(cells) + " |")
+                     f"{table_number(row['ns_per_texel'][1], 1)} | " + " | ".join(cells) + " |")
     lines += ["", "![scaling](scaling.png)", ""] + _cpu_section(data)
     return "\n".join(lines)
 
@@ -341,8 +336,8 @@ def _floor_section(data: dict) -> list[str]:
     for row in data["results"]:
         if "floor_ms" in row:
             lines.append(f"| {row['scene']} | {row['size'][0]}x{row['size'][1]} | {row['label']} | "
-                         f"{row['rt_size'][0]}x{row['rt_size'][1]} | {_number(row['reflection_ms'], 2)} | "
-                         f"{_number(row['floor_ms'], 2)} | {_number(row['reflection_ms'] / row['floor_ms'], 2)} |")
+                         f"{row['rt_size'][0]}x{row['rt_size'][1]} | {table_number(row['reflection_ms'], 2)} | "
+                         f"{table_number(row['floor_ms'], 2)} | {table_number(row['reflection_ms'] / row['floor_ms'], 2)} |")
     return lines + [""]
 
 
@@ -376,7 +371,7 @@ def _cpu_section(data: dict) -> list[str]:
              "|---|---|---|---:|---:|---:|---:|---:|"]
     for row in data["cpu_side"]:
         lines.append(f"| {row['scene']} | {row['size'][0]}x{row['size'][1]} | {row['label']} | "
-                     f"{_number(row['python_ms'], 3)} | {_number(row['gl_calls_ms'], 2)} | "
+                     f"{table_number(row['python_ms'], 3)} | {table_number(row['gl_calls_ms'], 2)} | "
                      f"{row['calls_per_frame']:.0f} | {row['gl_objects_made']} | "
                      f"{row['shaders_compiled']} |")
     return lines + [""]

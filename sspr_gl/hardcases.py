@@ -19,8 +19,9 @@ import numpy as np
 from tqdm import tqdm
 
 from . import metrics
-from .frame import Renderer
 from .errors import UserError
+from .frame import Renderer
+from .output import table_number
 from .params import ENCODINGS
 from .scene import Camera
 from .scene.loader import load_scene_text
@@ -162,10 +163,6 @@ def run(ctx) -> list[dict]:
     return results
 
 
-def _cell(value, digits=3) -> str:
-    return "–" if value is None else f"{value:.{digits}f}"
-
-
 def report_markdown(results: list[dict], renderer: dict, command: str) -> str:
     why = {case.name: case.why for case in CASES}
     lines = [
@@ -185,9 +182,9 @@ def report_markdown(results: list[dict], renderer: dict, command: str) -> str:
             lines.append(f"| {result['case']} | {result['encoding']} | refused: {result['refused']} "
                          f"| | | | | {why[result['case']]} |")
             continue
-        lines.append(f"| {result['case']} | {result['encoding']} | {_cell(result['coverage'])} | "
-                     f"{_cell(result['holes'])} | {_cell(result['rmse_available'], 4)} | "
-                     f"{_cell(result['flip'], 4)} | {result['reflected_texels']} | {why[result['case']]} |")
+        lines.append(f"| {result['case']} | {result['encoding']} | {table_number(result['coverage'])} | "
+                     f"{table_number(result['holes'])} | {table_number(result['rmse_available'], 4)} | "
+                     f"{table_number(result['flip'], 4)} | {result['reflected_texels']} | {why[result['case']]} |")
     return "\n".join(lines) + "\n"
 
 

@@ -12,6 +12,13 @@ from PIL import Image
 from .errors import UserError
 
 
+def table_number(value, digits: int = 3) -> str:
+    """A number for a Markdown report's table: `digits` decimals (none from 1000 up), "-" for none."""
+    if value is None:
+        return "-"
+    return f"{value:.{digits}f}" if abs(value) < 1000 else f"{value:.0f}"
+
+
 def unpremultiply(rgba: np.ndarray) -> np.ndarray:
     """Premultiplied RGBA (as every reflection method gives it) -> the straight alpha of PNG."""
     alpha = rgba[..., 3:]

@@ -66,6 +66,7 @@ from .bench import time_frames
 from .errors import UserError
 from .frame import Frame, Renderer
 from .gl.context import renderer_info
+from .output import table_number
 from .params import SPECS, Params, Spec
 from .preset import preset_toml
 from .scene import Camera, Scene
@@ -361,10 +362,6 @@ def pareto_front(points: list[tuple[float, float]]) -> list[int]:
     return front
 
 
-def _number(value, digits=4) -> str:
-    return "-" if value is None else f"{value:.{digits}f}"
-
-
 def report_markdown(data: dict, command: str) -> str:
     settings = data["settings"]
     budget = "none" if data["budget_ms"] is None else f"{data['budget_ms']:.3f} ms per frame" + (
@@ -392,9 +389,9 @@ def report_markdown(data: dict, command: str) -> str:
     for name in data["search"]:
         values = [settings[key]["params"][name] for key in ("best", "start", "default")]
         lines.append(f"| `{name}` | " + " | ".join(_value(v) for v in values) + " |")
-    lines.append("| **error** | " + " | ".join(_number(settings[key]["error"], 5) for key in ("best", "start", "default"))
+    lines.append("| **error** | " + " | ".join(table_number(settings[key]["error"], 5) for key in ("best", "start", "default"))
                  + " |")
-    lines.append("| **reflection ms** | " + " | ".join(_number(settings[key]["cost_ms"], 3)
+    lines.append("| **reflection ms** | " + " | ".join(table_number(settings[key]["cost_ms"], 3)
                                                      for key in ("best", "start", "default")) + " |")
     if data["budget_ms"] is not None:
         lines.append("| **within budget** | " + " | ".join("yes" if settings[key]["within_budget"] else "no"
@@ -408,9 +405,9 @@ def report_markdown(data: dict, command: str) -> str:
         for key in ("best", "start", "default"):
             row = settings[key]["cameras"][index]
             lines.append(f"| {index} | {_vector(camera['position'])} | {_vector(camera['target'])} | {key} | "
-                         f"{_number(row['rmse_floor'], 5)} | {_number(row['rmse_available'], 5)} | "
-                         f"{_number(row['coverage'], 3)} | {_number(row['flip'], 4)} | "
-                         f"{_number(row['reflection_ms'], 3)} |")
+                         f"{table_number(row['rmse_floor'], 5)} | {table_number(row['rmse_available'], 5)} | "
+                         f"{table_number(row['coverage'], 3)} | {table_number(row['flip'], 4)} | "
+                         f"{table_number(row['reflection_ms'], 3)} |")
     lines += ["", "## Cost of each discrete setting", "", "| setting | reflection ms (mean of cameras) |",
               "|---|---:|"]
     for cost in data["costs"]:
