@@ -331,13 +331,19 @@ def run(ctx, scene: Scene, start: Params, cameras: list[Camera], plan: Plan) -> 
                     "cost_ms": t.user_attrs["cost_ms"], "feasible": _feasible(t, budget_ms)} for t in trials],
         "interrupted": interrupted,
         "best_trial": best_trial.number,
-        "settings": {name: {"params": params.to_json(), "error": statistics.fmean(objective.errors(params)),
-                            "cost_ms": objective.cost_ms(params),
-                            "within_budget": budget_ms is None or objective.cost_ms(params) <= budget_ms,
-                            "cameras": objective.evaluations(params)}
+        "settings": {name: _setting(objective, params, budget_ms)
                      for name, params in (("best", best), ("start", start), ("default", default))},
         "preset": preset_toml(best, cameras[0]),
     }
+
+
+def _setting(objective: Objective, params: Params, budget_ms: float | None) -> dict:
+    """What the report shows of one setting: every metric per camera, rendered once; its error is
+    the objective's (the floor RMSE, which metrics.evaluate takes over the same floor mask)."""
+    cameras = objective.evaluations(params)
+    cost_ms = objective.cost_ms(params)
+    return {"params": params.to_json(), "error": statistics.fmean(row["rmse_floor"] for row in cameras),
+            "cost_ms": cost_ms, "within_budget": budget_ms is None or cost_ms <= budget_ms, "cameras": cameras}
 
 
 def _searched(params: Params, search) -> tuple:
