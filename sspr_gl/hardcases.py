@@ -22,7 +22,7 @@ from . import metrics
 from .errors import UserError
 from .frame import Renderer
 from .output import table_number
-from .params import ENCODINGS
+from .params import ENCODINGS, Params
 from .scene import Camera
 from .scene.loader import load_scene_text
 
@@ -97,6 +97,9 @@ class Case:
     empty: bool = False             # nothing may be reflected (a camera at or under the plane)
     why: str = ""
 
+    def params_for(self, scene_params: Params, encoding: str) -> Params:
+        return scene_params.replace(encoding=encoding, **self.params)
+
 
 FAR = 1.0e5
 CASES = [
@@ -138,7 +141,7 @@ CASES = [
 def run_case(renderer: Renderer, case: Case, encoding: str) -> dict:
     """One case in one encoding: the frame's metrics against the planar reference, and what a
     user must never see (NaN or infinity in an image)."""
-    params = renderer.scene.params.replace(encoding=encoding, **case.params)
+    params = case.params_for(renderer.scene.params, encoding)
     try:
         frame = renderer.render(case.size, params, case.camera, dump=True)
     except UserError as refusal:  # the seed's hash cannot address the RT: it says so

@@ -101,16 +101,12 @@ def test_far_geometry_is_placed_to_a_fraction_of_a_unit(ctx):
 @pytest.mark.parametrize("encoding", ENCODINGS)
 def test_what_crosses_the_plane_reflects_only_its_part_above(ctx, encoding):
     case = CASES["objects crossing the plane"]
-    frame = hardcases.renderer_for(ctx, case).render(case.size, hardcases_params(case, encoding), dump=True)
+    renderer = hardcases.renderer_for(ctx, case)
+    frame = renderer.render(case.size, case.params_for(renderer.scene.params, encoding), dump=True)
     sources = rt_sources(frame.buffers)
     chosen = frame.buffers["source"][frame.buffers["source"][..., 0] >= 0]
     assert len(chosen) > 100
     assert (sources["world"][chosen[:, 1], chosen[:, 0], 1] > frame.view.plane_y).all()
-
-
-def hardcases_params(case, encoding):
-    scene = load_scene_text(case.scene, case.name)
-    return scene.params.replace(encoding=encoding, **case.params)
 
 
 # Properties over random views and parameters, on the box-and-wall scene.
