@@ -19,6 +19,7 @@ file under a temporary name first, so a failed run leaves nothing half-written i
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import json
 import math
 import shlex
@@ -275,9 +276,7 @@ def render_record(scene, frame: Frame, ctx, timer) -> dict:
         "rt_size": list(frame.reflection_size),
         "params": frame.params.to_json(),
         "plane_y": frame.view.plane_y,
-        "camera": {"position": scene.camera.position, "target": scene.camera.target,
-                   "up": scene.camera.up, "fov_y": scene.camera.fov_y,
-                   "near": scene.camera.near, "far": scene.camera.far},
+        "camera": dataclasses.asdict(scene.camera),
         "matrices": {"convention": "column vectors: clip = proj @ view @ [x, y, z, 1]",
                      "view": frame.view.view.tolist(), "proj": frame.view.proj.tolist()},
         "renderer": renderer_info(ctx),

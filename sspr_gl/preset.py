@@ -27,8 +27,7 @@ from .scene.model import Scene
 
 
 def preset_toml(params: Params, camera: Camera) -> str:
-    tables = {"camera": {name: _toml_value(getattr(camera, name)) for name in
-                         (f.name for f in dataclasses.fields(Camera))}}
+    tables = {"camera": {name: _toml_value(value) for name, value in dataclasses.asdict(camera).items()}}
     for group in params_module.GROUPS:
         tables[group] = {spec.name: _toml_value(getattr(params, spec.name))
                          for spec in SPECS.values() if spec.group == group}

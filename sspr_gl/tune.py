@@ -321,7 +321,7 @@ def run(ctx, scene: Scene, start: Params, cameras: list[Camera], plan: Plan) -> 
         "device": renderer_info(ctx),
         "clock": timer_for(ctx).clock,
         "search": [spec.name for spec in plan.search],
-        "cameras": [_camera_record(camera) for camera in cameras],
+        "cameras": [dataclasses.asdict(camera) for camera in cameras],
         "scene_pass_ms": objective.scene_pass_ms,
         "budget_ms": budget_ms,
         "budget_fraction": plan.budget_fraction,
@@ -352,10 +352,6 @@ def _searched(params: Params, search) -> tuple:
 
 def _feasible(trial, budget_ms: float | None) -> bool:
     return budget_ms is None or trial.user_attrs.get("cost_ms", math.inf) <= budget_ms
-
-
-def _camera_record(camera: Camera) -> dict:
-    return {field.name: getattr(camera, field.name) for field in dataclasses.fields(Camera)}
 
 
 def pareto_front(points: list[tuple[float, float]]) -> list[int]:

@@ -51,16 +51,18 @@ def decode_sources(hashes: np.ndarray) -> np.ndarray:
     """The source texel (x, y) of each seed hash, -1 where empty: numpy's twin of hash_source()
     in glsl/sspr_hash.glsl, for the dump."""
     hashes = hashes.astype(np.uint32)
-    source = np.stack([(hashes >> 8) & 0xFFF, hashes >> 20], axis=-1).astype(np.int32)
-    source[hashes == EMPTY_HASH] = -1
-    return source
+    return _sources(hashes, (hashes >> 8) & 0xFFF, hashes >> 20)
 
 
-def decode_exact_sources(packed: np.ndarray) -> np.ndarray:
+def decode_exact_sources(records: np.ndarray) -> np.ndarray:
     """The source texel (x, y) of each exact-encoding record, -1 where empty (decode_source())."""
-    packed = packed.astype(np.uint32)
-    source = np.stack([packed & 0xFFFF, packed >> 16], axis=-1).astype(np.int32)
-    source[packed == EMPTY_HASH] = -1
+    records = records.astype(np.uint32)
+    return _sources(records, records & 0xFFFF, records >> 16)
+
+
+def _sources(values: np.ndarray, x: np.ndarray, y: np.ndarray) -> np.ndarray:
+    source = np.stack([x, y], axis=-1).astype(np.int32)
+    source[values == EMPTY_HASH] = -1
     return source
 
 
