@@ -61,7 +61,7 @@ from matplotlib.figure import Figure
 from matplotlib.ticker import NullFormatter
 from tqdm import tqdm
 
-from . import metrics, resources
+from . import metrics
 from .bench import time_frames
 from .errors import UserError
 from .frame import Frame, Renderer
@@ -69,7 +69,7 @@ from .gl.context import renderer_info
 from .output import table_number
 from .params import SPECS, Params, Spec
 from .preset import preset_toml
-from .scene import Camera, Scene
+from .scene import Camera, Scene, scene_name
 from .scene.loader import Table, read_camera, read_toml
 from .timing import timer_for
 
@@ -315,7 +315,7 @@ def run(ctx, scene: Scene, start: Params, cameras: list[Camera], plan: Plan) -> 
 
     return {
         "date": datetime.datetime.now(datetime.UTC).isoformat(timespec="seconds"),
-        "scene": scene.path.stem if scene.path.parent == resources.scenes_dir() else str(scene.path),
+        "scene": scene_name(scene.path),
         "size": list(plan.size),
         "seed": plan.seed,
         "device": renderer_info(ctx),

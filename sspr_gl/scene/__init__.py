@@ -2,8 +2,8 @@
 
 from . import primitives
 from .camera import Camera
-from .loader import load_scene, resolve_scene_path
+from .loader import load_scene, resolve_scene_path, scene_name
 from .model import Floor, Light, Scene, SceneObject
 
 __all__ = ["Camera", "Floor", "Light", "Scene", "SceneObject", "load_scene", "primitives",
-           "resolve_scene_path"]
+           "resolve_scene_path", "scene_name"]

@@ -49,6 +49,11 @@ def resolve_scene_path(name_or_path: str | None) -> Path:
     return shipped
 
 
+def scene_name(path: Path) -> str:
+    """What names a scene file as resolve_scene_path takes it: a shipped scene's name, else its path."""
+    return path.stem if path.parent == resources.scenes_dir() else str(path)
+
+
 def load_scene(name_or_path: str | None = None) -> Scene:
     path = resolve_scene_path(name_or_path)
     return _scene(read_toml(path), path)

@@ -21,6 +21,7 @@ from ..frame import Renderer
 from ..gl.readback import read_rgba
 from ..output import write_outputs, write_png
 from ..passes.targets import remade
+from ..scene import scene_name
 from ..timing import timer_for
 from .imgui_renderer import ImguiRenderer
 from .panel import draw_panel
@@ -80,8 +81,7 @@ class Viewer:
         return names if self.scene_name() in names else [*names, self.scene_name()]
 
     def scene_name(self) -> str:
-        path = self.state.scene.path
-        return path.stem if path.parent == resources.scenes_dir() else str(path)
+        return scene_name(self.state.scene.path)
 
     def switch_scene(self, name: str):
         self.state.switch_scene(name)
