@@ -6,16 +6,16 @@ gives one texture: premultiplied RGBA in the main camera's screen space. `encodi
 the projection buffer holds (glsl/sspr_hash.glsl; Pick runs for the exact encoding only) and
 `projection_buffer` where it lives (an image or a storage buffer, glsl/sspr_projection.glsl).
 
-Memory barriers follow from what each pass wrote and how the next one reads it. Every pass
-after Clear (the driver's clears, see clear.py) reads or min-combines the projection buffer that
-the pass before it wrote, through image or buffer loads and atomics, so each is preceded by the
-barrier for that storage: SHADER_IMAGE_ACCESS for the image, SHADER_STORAGE for the buffer; the
-reflection is an image in both, and Resolve's stores must land after Clear's, so
-SHADER_IMAGE_ACCESS is always set. After
-Resolve, the floor pass samples the reflection (TEXTURE_FETCH) and a dump reads both back
-(TEXTURE_UPDATE, BUFFER_UPDATE). The scene pass draws colour and depth through a framebuffer
-before Project and Resolve sample them; GL orders framebuffer writes before later texture
-fetches, so that needs no barrier.
+Memory barriers follow from what each pass wrote and how the next one reads it; only shader
+writes need them. Clear is the driver's own clears (clear.py), which GL orders before later
+commands like any non-shader write, so Project needs no barrier after it. Pick reads what
+Project's atomics wrote, and Resolve what Project's or Pick's did, through image or buffer loads,
+so each is preceded by the barrier for that storage: SHADER_IMAGE_ACCESS for the image,
+SHADER_STORAGE for the buffer (where no Project ran, Resolve reads only the clear value). After
+Resolve, the floor pass samples the reflection (TEXTURE_FETCH), and a dump's read-back and the
+next frame's clears must see this frame's shader writes (TEXTURE_UPDATE, BUFFER_UPDATE). The
+scene pass draws colour and depth through a framebuffer before Project and Resolve sample them;
+GL orders framebuffer writes before later texture fetches, so that needs no barrier.
 """
 
 import moderngl
@@ -59,14 +59,13 @@ class SSPR:
             self.clear.run(self.targets)
         if view.sees_mirror:
             uniforms = mirror_uniforms(view, params)
-            self.ctx.memory_barrier(between_passes)
             with timer.measure("sspr_project"):
                 self.project.run(frame, self.targets, uniforms)
             if layout.encoding == "exact":
                 self.ctx.memory_barrier(between_passes)
                 with timer.measure("sspr_pick"):
                     self.pick.run(frame, self.targets, uniforms)
-        self.ctx.memory_barrier(between_passes)
+            self.ctx.memory_barrier(between_passes)
         with timer.measure("sspr_resolve"):
             self.resolve.run(frame, self.targets, params)
         self.ctx.memory_barrier(moderngl.TEXTURE_FETCH_BARRIER_BIT | moderngl.TEXTURE_UPDATE_BARRIER_BIT
