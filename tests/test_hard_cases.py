@@ -6,7 +6,7 @@ import math
 
 import numpy as np
 import pytest
-from hypothesis import HealthCheck, given, settings
+from hypothesis import HealthCheck, example, given, settings
 from hypothesis import strategies as st
 
 from mirror_math import mirror, project, rt_sources
@@ -14,6 +14,7 @@ from sspr_gl import hardcases
 from sspr_gl.frame import Renderer
 from sspr_gl.metrics import world_from_depth
 from sspr_gl.params import ENCODINGS, SPECS
+from sspr_gl.scene import Camera
 from sspr_gl.scene.loader import load_scene_text
 
 CASES = {case.name: case for case in hardcases.CASES}
@@ -115,11 +116,13 @@ def box_and_wall(ctx):
     return Renderer(ctx, load_scene_text(hardcases.box_and_wall(), "box and wall"))
 
 
+def camera_around(distance, height, azimuth, pitch_target, roll) -> Camera:
+    position = (distance * math.sin(azimuth), height, distance * math.cos(azimuth))
+    return hardcases.rolled(roll, position=position, target=(0.0, pitch_target, 0.0))
+
+
 def cameras():
-    def make(distance, height, azimuth, pitch_target, roll):
-        position = (distance * math.sin(azimuth), height, distance * math.cos(azimuth))
-        return hardcases.rolled(roll, position=position, target=(0.0, pitch_target, 0.0))
-    return st.builds(make, st.floats(2.0, 8.0), st.floats(0.05, 6.0), st.floats(-math.pi, math.pi),
+    return st.builds(camera_around, st.floats(2.0, 8.0), st.floats(0.05, 6.0), st.floats(-math.pi, math.pi),
                      st.floats(-0.5, 2.0), st.floats(-180.0, 180.0))
 
 
@@ -130,6 +133,13 @@ def parameters():
         "fade_vertical": st.floats(0.0, 1.0), "fade_horizontal": st.floats(0.0, 1.0),
         "lr_stretch_threshold": st.floats(0.0, 1.0), "lr_stretch_intensity": st.floats(0.0, 8.0),
     })
+
+
+# Points on the plane (the box's and the wall's bottom edges) are neither surely above nor below
+# it: the GPU rebuilds their height in float32 (about 1e-6 here, for points a few units away),
+# the truth in float64, and the two may land either side of 0 (seen: -1.3e-8 and +1.3e-8). The
+# properties hold for every point farther from the plane than this.
+PLANE_MARGIN = 1e-5
 
 
 def stretched_targets(world, view_proj, plane_y, forward_y, params) -> np.ndarray:
@@ -143,6 +153,13 @@ def stretched_targets(world, view_proj, plane_y, forward_y, params) -> np.ndarra
 
 @settings(max_examples=25, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
 @given(camera=cameras(), changes=parameters())
+# Views where sources lie on the plane itself (the PLANE_MARGIN cases hypothesis once found).
+@example(camera=camera_around(2.5, 1.0, 2.25, 0.0, 2.0),
+         changes={"encoding": "seed", "rt_scale": 1, "fade_vertical": 0.0, "fade_horizontal": 0.0,
+                  "lr_stretch_threshold": 0.0, "lr_stretch_intensity": 0.0})
+@example(camera=camera_around(2.5, 1.0, 2.25, 0.0, 0.0),
+         changes={"encoding": "exact", "rt_scale": 2, "fade_vertical": 0.0, "fade_horizontal": 0.0,
+                  "lr_stretch_threshold": 0.0, "lr_stretch_intensity": 0.0})
 def test_any_view_mirrors_back_and_the_exact_pick_is_the_lowest(box_and_wall, camera, changes):
     params = box_and_wall.scene.params.replace(**changes)
     frame = box_and_wall.render((96, 64), params, camera, dump=True)
@@ -156,7 +173,7 @@ def test_any_view_mirrors_back_and_the_exact_pick_is_the_lowest(box_and_wall, ca
     forward_y = camera.forward[1]
     chosen = buffers["source"][written[:, 0], written[:, 1]]
     world = sources["world"][chosen[:, 1], chosen[:, 0]]
-    assert np.isfinite(world).all() and (world[:, 1] > frame.view.plane_y).all()
+    assert np.isfinite(world).all() and (world[:, 1] > frame.view.plane_y - PLANE_MARGIN).all()
     target = stretched_targets(world, sources["view_proj"], frame.view.plane_y, forward_y, params) * size
     assert np.abs(target - (written[:, ::-1] + 0.5)).max() <= 2.0  # the footprint reaches one texel
 
@@ -166,7 +183,7 @@ def test_any_view_mirrors_back_and_the_exact_pick_is_the_lowest(box_and_wall, ca
         heights = buffers["height"]
         candidates = np.argwhere(np.isfinite(sources["world"][..., 1]))
         cand_world = sources["world"][candidates[:, 0], candidates[:, 1]]
-        above = cand_world[:, 1] > frame.view.plane_y
+        above = cand_world[:, 1] > frame.view.plane_y + PLANE_MARGIN  # surely reflected
         cand_world = cand_world[above]
         _, w = project(sources["view_proj"], mirror(cand_world, frame.view.plane_y))
         in_front = w > 0
