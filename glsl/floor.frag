@@ -3,8 +3,8 @@
 // the distortion noise, tinted by FinalColor, over the floor's own lit colour.
 #include "lighting.glsl"
 
-layout(binding = 0) uniform sampler2D reflection;  // premultiplied RGBA, any size, bilinear
-layout(binding = 1) uniform sampler2D noise;       // RG in [0, 1], tiles over the floor
+layout(binding = TEXTURE_REFLECTION) uniform sampler2D reflection;  // premultiplied RGBA, any size, bilinear
+layout(binding = TEXTURE_NOISE) uniform sampler2D noise;       // RG in [0, 1], tiles over the floor
 
 uniform vec2 viewport_size;
 uniform vec3 floor_color;

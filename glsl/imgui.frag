@@ -1,6 +1,6 @@
 #version 430
 // Dear ImGui's colour times its texture (the font atlas, mostly); blended over what is below.
-layout(binding = 0) uniform sampler2D image;
+layout(binding = TEXTURE_UI) uniform sampler2D image;
 
 in vec2 v_uv;
 in vec4 v_color;

@@ -1,8 +1,8 @@
 #version 430
 // Scene pass and planar reference: the objects, already in world space (scenes are static and
-// baked on load). The planar reference draws them mirrored (view_proj includes the mirror) and
+// baked on load). The planar reference draws them mirrored (clip_from_world includes the mirror) and
 // clipped to the half space dot(clip_plane, p) >= 0; the scene pass leaves clipping off.
-uniform mat4 view_proj;
+uniform mat4 clip_from_world;
 uniform vec4 clip_plane;
 
 layout(location = 0) in vec3 in_position;
@@ -13,7 +13,7 @@ out vec3 v_normal;
 out vec3 v_color;
 
 void main() {
-    gl_Position = view_proj * vec4(in_position, 1.0);
+    gl_Position = clip_from_world * vec4(in_position, 1.0);
     gl_ClipDistance[0] = dot(clip_plane, vec4(in_position, 1.0));
     v_normal = in_normal;
     v_color = in_color;

@@ -9,10 +9,10 @@
 // precisely as one at it.
 #include "screen.glsl"
 
-layout(binding = 0) uniform sampler2D scene_depth;  // full size
-uniform mat4 mirror_clip_from_ndc;  // proj @ view @ mirror @ inverse(proj @ view), camera-relative
-uniform vec4 camera_y_from_ndc;     // row y of inverse(proj @ view without its translation)
-uniform vec4 camera_w_from_ndc;     // row w of it
+layout(binding = TEXTURE_SCENE_DEPTH) uniform sampler2D scene_depth;  // full size
+uniform mat4 mirror_clip_from_ndc;  // clip_from_relative @ mirror @ relative_from_clip (view.py)
+uniform vec4 relative_y_from_ndc;   // row y of relative_from_clip
+uniform vec4 relative_w_from_ndc;   // row w of it
 uniform float camera_height;        // camera y - plane y, > 0 (Project does not run otherwise)
 uniform float camera_forward_y;
 uniform float lr_stretch_threshold;
@@ -29,7 +29,7 @@ bool mirror_footprint(ivec2 source, ivec2 rt_size, out float height, out ivec2 c
     if (is_background(depth)) return false;
 
     vec4 ndc_point = ndc_from_depth((vec2(depth_texel) + 0.5) / vec2(full_size), depth);
-    height = dot(camera_y_from_ndc, ndc_point) / dot(camera_w_from_ndc, ndc_point) + camera_height;
+    height = dot(relative_y_from_ndc, ndc_point) / dot(relative_w_from_ndc, ndc_point) + camera_height;
     if (height <= 0.0) return false;  // at or under the plane: no mirror ever shows it
 
     vec4 clip = mirror_clip_from_ndc * ndc_point;

@@ -4,19 +4,17 @@
 uniform ivec2 rt_size;
 
 #if PROJECTION_SSBO
-layout(std430, binding = 0) buffer Projection { uint projection[]; };
+layout(std430, binding = STORAGE_PROJECTION) buffer Projection { uint projection[]; };
 
 int projection_index(ivec2 texel, int layer) {
     return (layer * rt_size.y + texel.y) * rt_size.x + texel.x;
 }
 uint projection_load(ivec2 texel, int layer) { return projection[projection_index(texel, layer)]; }
-void projection_store(ivec2 texel, int layer, uint value) { projection[projection_index(texel, layer)] = value; }
 void projection_min(ivec2 texel, int layer, uint value) { atomicMin(projection[projection_index(texel, layer)], value); }
 #else
-layout(r32ui, binding = 0) uniform uimage2DArray projection;
+layout(r32ui, binding = IMAGE_PROJECTION) uniform uimage2DArray projection;
 
 uint projection_load(ivec2 texel, int layer) { return imageLoad(projection, ivec3(texel, layer)).r; }
-void projection_store(ivec2 texel, int layer, uint value) { imageStore(projection, ivec3(texel, layer), uvec4(value)); }
 void projection_min(ivec2 texel, int layer, uint value) { imageAtomicMin(projection, ivec3(texel, layer), value); }
 #endif
 

@@ -7,8 +7,8 @@ layout(local_size_x = GROUP_SIZE, local_size_y = GROUP_SIZE) in;
 #include "sspr_projection.glsl"
 #include "sspr_fade.glsl"
 
-layout(binding = 0) uniform sampler2D scene_color;                  // full size, bilinear
-layout(rgba8, binding = 1) uniform writeonly image2D reflection;    // RT size
+layout(binding = TEXTURE_SCENE_COLOR) uniform sampler2D scene_color;           // full size, bilinear
+layout(rgba8, binding = IMAGE_OUTPUT) uniform writeonly image2D reflection;   // RT size
 
 void main() {
     ivec2 texel = ivec2(gl_GlobalInvocationID.xy);

@@ -9,13 +9,13 @@
 layout(local_size_x = GROUP_SIZE, local_size_y = GROUP_SIZE) in;
 #include "screen.glsl"
 
-layout(binding = 0) uniform sampler2D scene_depth;   // full size
-layout(binding = 1) uniform sampler2D scene_color;   // full size
-layout(rgba8, binding = 0) uniform writeonly image2D reflection;  // RT size, every texel written
+layout(binding = TEXTURE_SCENE_DEPTH) uniform sampler2D scene_depth;   // full size
+layout(binding = TEXTURE_SCENE_COLOR) uniform sampler2D scene_color;   // full size
+layout(rgba8, binding = IMAGE_OUTPUT) uniform writeonly image2D reflection;  // RT size, every texel written
 
-uniform mat4 view;      // world -> view space; rigid
-uniform mat4 proj;
-uniform mat4 inv_proj;
+uniform mat4 eye_from_world;  // rigid
+uniform mat4 clip_from_eye;
+uniform mat4 eye_from_clip;
 uniform float plane_y;
 uniform float near;
 uniform int max_steps;
@@ -26,15 +26,15 @@ uniform float max_distance;
 const int REFINE_STEPS = 5;
 const float BACKGROUND_DISTANCE = 1e30;
 
-// Distance in front of the camera (view-space -z) of a depth-buffer value.
-float view_distance(float depth) {
+// Distance in front of the camera (eye-space -z) of a depth-buffer value.
+float eye_distance(float depth) {
     if (is_background(depth)) return BACKGROUND_DISTANCE;
-    vec4 point = inv_proj * vec4(0.0, 0.0, depth, 1.0);
+    vec4 point = eye_from_clip * vec4(0.0, 0.0, depth, 1.0);
     return -point.z / point.w;
 }
 
 float scene_distance_at(vec2 pixel) {
-    return view_distance(texelFetch(scene_depth, ivec2(pixel), 0).r);
+    return eye_distance(texelFetch(scene_depth, ivec2(pixel), 0).r);
 }
 
 void main() {
@@ -46,24 +46,24 @@ void main() {
     vec2 uv = (vec2(full_texel) + 0.5) / vec2(full_size);
     vec4 result = vec4(0.0);
 
-    // Where the camera ray through this texel meets the plane, in view space (the eye is at 0).
-    vec4 far_point = inv_proj * vec4(uv * 2.0 - 1.0, 1.0, 1.0);
+    // Where the camera ray through this texel meets the plane, in eye space (the eye is at 0).
+    vec4 far_point = eye_from_clip * vec4(uv * 2.0 - 1.0, 1.0, 1.0);
     vec3 direction = normalize(far_point.xyz / far_point.w);
-    vec3 normal = mat3(view) * vec3(0.0, 1.0, 0.0);
-    float eye_height = -dot(normal, (view * vec4(0.0, plane_y, 0.0, 1.0)).xyz);
+    vec3 normal = mat3(eye_from_world) * vec3(0.0, 1.0, 0.0);
+    float eye_height = -dot(normal, (eye_from_world * vec4(0.0, plane_y, 0.0, 1.0)).xyz);
     float falling = -dot(normal, direction);
     // The plane must be below the eye and the ray going down to it, and the floor there must be
     // in front of whatever the depth buffer holds, or nobody sees this reflection.
     if (eye_height > 0.0 && falling > 0.0) {
         vec3 origin = direction * (eye_height / falling);
-        if (-origin.z < view_distance(texelFetch(scene_depth, full_texel, 0).r)) {
+        if (-origin.z < eye_distance(texelFetch(scene_depth, full_texel, 0).r)) {
             vec3 ray = reflect(direction, normal);
             float ray_length = max_distance;
             if (origin.z + ray.z * ray_length > -near) {
                 ray_length = (-near - origin.z) / ray.z;  // keep the end in front of the near plane
             }
-            vec4 start_clip = proj * vec4(origin, 1.0);
-            vec4 end_clip = proj * vec4(origin + ray * ray_length, 1.0);
+            vec4 start_clip = clip_from_eye * vec4(origin, 1.0);
+            vec4 end_clip = clip_from_eye * vec4(origin + ray * ray_length, 1.0);
             float k0 = 1.0 / start_clip.w, k1 = 1.0 / end_clip.w;
             vec2 p0 = (start_clip.xy * k0 * 0.5 + 0.5) * vec2(full_size);
             vec2 p1 = (end_clip.xy * k1 * 0.5 + 0.5) * vec2(full_size);

@@ -9,8 +9,8 @@ const int SHOW_UNPREMULTIPLY = 1;
 const int SHOW_SPLIT = 2;
 const int SHOW_ERROR = 3;
 
-layout(binding = 0) uniform sampler2D image;
-layout(binding = 1) uniform sampler2D other;
+layout(binding = TEXTURE_SHOWN) uniform sampler2D image;
+layout(binding = TEXTURE_SHOWN_OTHER) uniform sampler2D other;
 uniform int show;
 uniform float error_full_scale;
 uniform vec2 viewport_size;

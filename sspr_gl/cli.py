@@ -3,6 +3,7 @@
     sspr render [SCENE] --out DIR [--size WxH] [--preset FILE] [--camera-pos x,y,z]
                 [--camera-target x,y,z] [--camera-up x,y,z] [--fov DEG] [--set name=value]...
                 [--dump] [--reference] [--gl-backend egl|osmesa]
+    sspr view [SCENE] [--size WxH] [--preset FILE] [--set name=value]... [--frames N [--screenshot PNG]]
     sspr bench [--scenes SCENE...] [--sizes WxH...] [--quick] [--runs N] [--gl-backend egl|osmesa]
                --out DIR
     sspr hardcases --out DIR [--gl-backend egl|osmesa]
@@ -12,8 +13,10 @@
     sspr params
 
 Bad input of any kind (flags, scene files, parameters, a missing GL driver) ends with one line
-on stderr and exit status 2. Outputs are written only after the whole frame has rendered, each
-file under a temporary name first, so a failed run leaves nothing half-written in DIR.
+on stderr and exit status 2; Ctrl-C with one line and status 130 (errors.py). Outputs are
+written only after the whole run, each file under a temporary name first, so a failed run leaves
+nothing half-written in DIR, and a run removes what an earlier one left there that it does not
+write itself.
 """
 
 from __future__ import annotations
@@ -26,16 +29,28 @@ import shlex
 import sys
 from pathlib import Path
 
-from . import bench, hardcases, metrics, tune
 from . import params as params_module
-from .errors import UserError, exit_status
+from . import resources
+from .errors import EXIT_BAD_INPUT, UserError, exit_status
 from .frame import Frame, Renderer
 from .gl.context import BACKEND_VARIABLE, BACKENDS, create_headless_context, renderer_info
 from .output import save_npz, unpremultiply, write_outputs, write_png
 from .preset import load_preset
 from .scene import load_scene
+from .scene.camera import FOV_RANGE
+from .scene.limits import WORLD_LIMIT
 from .timing import timer_for
+from .tools import bench, hardcases, metrics, report, tune
 
+RENDER_OUTPUTS = ("final.png", "reflection.png", "render.json", "reference.png", "error.png", "buffers.npz")
+
+
+class Parser(argparse.ArgumentParser):
+    """argparse with its error as one line (the usage is one --help away), as every other bad
+    input is."""
+
+    def error(self, message):
+        self.exit(EXIT_BAD_INPUT, f"{self.prog}: error: {message}\n")
 
 
 def size_argument(text: str) -> tuple[int, int]:
@@ -48,13 +63,13 @@ def size_argument(text: str) -> tuple[int, int]:
     return width, height
 
 
-def _vec3(text: str) -> tuple[float, float, float]:
+def vector_argument(text: str) -> tuple[float, float, float]:
     try:
         values = tuple(float(part) for part in text.split(","))
     except ValueError:
         values = ()
-    if len(values) != 3 or not all(math.isfinite(v) for v in values):
-        raise argparse.ArgumentTypeError(f"expected three finite numbers x,y,z, got {text!r}")
+    if len(values) != 3 or not all(math.isfinite(v) and abs(v) <= WORLD_LIMIT for v in values):
+        raise argparse.ArgumentTypeError(f"expected three numbers x,y,z within ±{WORLD_LIMIT:g}, got {text!r}")
     return values
 
 
@@ -68,14 +83,46 @@ def positive_int_argument(text: str) -> int:
     return value
 
 
-def _fov(text: str) -> float:
+def seed_argument(text: str) -> int:
+    try:
+        value = int(text)
+    except ValueError:
+        value = -1
+    if not 0 <= value < 2**32:
+        raise argparse.ArgumentTypeError(f"expected a whole number in 0 .. {2**32 - 1}, got {text!r}")
+    return value
+
+
+def positive_float_argument(text: str) -> float:
     try:
         value = float(text)
     except ValueError:
         value = math.nan
-    if not 0.0 < value < 180.0:
-        raise argparse.ArgumentTypeError(f"expected degrees between 0 and 180, got {text!r}")
+    if not (math.isfinite(value) and value > 0):
+        raise argparse.ArgumentTypeError(f"expected a positive number, got {text!r}")
     return value
+
+
+def fov_argument(text: str) -> float:
+    try:
+        value = float(text)
+    except ValueError:
+        value = math.nan
+    if not FOV_RANGE[0] <= value <= FOV_RANGE[1]:
+        raise argparse.ArgumentTypeError(f"expected degrees in {FOV_RANGE[0]:g} .. {FOV_RANGE[1]:g}, got {text!r}")
+    return value
+
+
+def directory_argument(text: str) -> Path:
+    if not text.strip():
+        raise argparse.ArgumentTypeError("expected a directory, got an empty path")
+    return Path(text)
+
+
+def file_argument(text: str) -> Path:
+    if not text.strip():
+        raise argparse.ArgumentTypeError("expected a file, got an empty path")
+    return Path(text)
 
 
 def _add_gl_backend(command: argparse.ArgumentParser) -> None:
@@ -84,97 +131,159 @@ def _add_gl_backend(command: argparse.ArgumentParser) -> None:
                               f"{BACKENDS[0]}); osmesa is for machines where EGL does not work")
 
 
-def build_parser() -> argparse.ArgumentParser:
-    parser = argparse.ArgumentParser(prog="sspr", description="Screen Space Planar Reflections (OpenGL 4.3 compute).")
+def _add_out(command: argparse.ArgumentParser) -> None:
+    command.add_argument("--out", required=True, type=directory_argument, metavar="DIR", help="output directory")
+
+
+def _add_scene(command: argparse.ArgumentParser) -> None:
+    command.add_argument("scene", nargs="?", metavar="SCENE",
+                         help=f"a shipped scene's name ({', '.join(resources.shipped_scene_names())}) or a path "
+                              "to a .toml file; default: default")
+
+
+def _add_set(command: argparse.ArgumentParser, help_text: str) -> None:
+    command.add_argument("--set", action="append", default=[], metavar="name=value", dest="assignments",
+                         help=help_text + ": " + ", ".join(params_module.SPECS))
+
+
+def build_parser() -> Parser:
+    parser = Parser(prog="sspr", description="Screen Space Planar Reflections (OpenGL 4.3 compute).",
+                    allow_abbrev=False)
     commands = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
 
-    render = commands.add_parser("render", help="render a scene headless to PNG + JSON",
-                                 description="Render one frame of a scene headless (EGL or OSMesa).")
-    render.add_argument("scene", nargs="?", metavar="SCENE",
-                        help="a shipped scene's name (default, hall, dense) or a path to a .toml file; "
-                             "default: default")
-    render.add_argument("--out", required=True, type=Path, metavar="DIR", help="output directory")
+    def command(name, **kwargs) -> Parser:
+        return commands.add_parser(name, allow_abbrev=False, **kwargs)
+
+    render = command("render", help="render a scene headless to PNG + JSON",
+                     description="Render one frame of a scene headless (EGL or OSMesa).")
+    _add_scene(render)
+    _add_out(render)
     render.add_argument("--size", type=size_argument, default=(1280, 720), metavar="WxH",
                         help="image size in pixels (default 1280x720)")
-    render.add_argument("--preset", type=Path, metavar="FILE",
+    render.add_argument("--preset", type=file_argument, metavar="FILE",
                         help="apply a preset (a TOML of camera and parameters, as the viewer saves and "
                              "`sspr tune` writes) over the scene; the flags below apply over both")
-    render.add_argument("--camera-pos", type=_vec3, metavar="x,y,z", help="override the camera position")
-    render.add_argument("--camera-target", type=_vec3, metavar="x,y,z", help="override the camera target")
-    render.add_argument("--camera-up", type=_vec3, metavar="x,y,z", help="override the camera up vector")
-    render.add_argument("--fov", type=_fov, metavar="DEG", help="override the vertical field of view")
-    render.add_argument("--set", action="append", default=[], metavar="name=value", dest="assignments",
-                        help="set a parameter (repeatable): " + ", ".join(params_module.SPECS))
-    render.add_argument("--dump", action="store_true", help="also write buffers.npz (see README)")
+    render.add_argument("--camera-pos", type=vector_argument, metavar="x,y,z", help="override the camera position")
+    render.add_argument("--camera-target", type=vector_argument, metavar="x,y,z", help="override the camera target")
+    render.add_argument("--camera-up", type=vector_argument, metavar="x,y,z", help="override the camera up vector")
+    render.add_argument("--fov", type=fov_argument, metavar="DEG", help="override the vertical field of view")
+    _add_set(render, "set a parameter (repeatable)")
+    render.add_argument("--dump", action="store_true", help="also write buffers.npz (docs/reference.md)")
     render.add_argument("--reference", action="store_true",
                         help="also render the planar reference: writes reference.png, error.png (FLIP "
                              "heat map) and the error metrics in render.json")
     _add_gl_backend(render)
     render.set_defaults(run=run_render)
 
-    bench = commands.add_parser("bench", help="speed against error, and how the cost scales",
-                                description="Time every reflection method and measure its error "
-                                            "against the planar reference; writes report.md, "
-                                            "results.json, speed_vs_error.png and scaling.png.")
-    bench.add_argument("--scenes", nargs="+", metavar="SCENE",
-                       help="scenes to measure (default: default hall dense; with --quick: default hall)")
-    bench.add_argument("--sizes", nargs="+", type=size_argument, metavar="WxH",
-                       help="image sizes (default: 640x360 1280x720; with --quick: 320x180)")
-    bench.add_argument("--quick", action="store_true",
-                       help="fewer runs, scenes, sizes and triangle counts: a couple of minutes on a CPU")
-    bench.add_argument("--runs", type=positive_int_argument, metavar="N",
-                       help="timed frames per configuration (default 15; with --quick 3)")
-    bench.add_argument("--out", required=True, type=Path, metavar="DIR", help="output directory")
-    _add_gl_backend(bench)
-    bench.set_defaults(run=run_bench)
+    view = command("view", help="the interactive viewer (glfw window, imgui controls)",
+                   description="Open the viewer: the scene with SSPR, a control for every parameter, "
+                               "display modes, timings, presets and screenshots.")
+    _add_scene(view)
+    view.add_argument("--size", type=size_argument, default=(1280, 720), metavar="WxH",
+                      help="window size in pixels (default 1280x720)")
+    view.add_argument("--preset", type=file_argument, metavar="FILE",
+                      help="start from a preset (parameters and camera, as the viewer saves them)")
+    _add_set(view, "set a parameter (repeatable)")
+    view.add_argument("--frames", type=positive_int_argument, metavar="N", help="draw N frames, then exit")
+    view.add_argument("--screenshot", type=file_argument, metavar="PNG",
+                      help="with --frames: write the last frame, UI included, to this PNG")
+    view.set_defaults(run=run_view)
 
-    hard = commands.add_parser("hardcases", help="the views and settings that stress SSPR, in both encodings",
-                               description="Render every hard case (sspr_gl/hardcases.py) in each "
-                                           "encoding, measure it against the planar reference and "
-                                           "write report.md and results.json.")
-    hard.add_argument("--out", required=True, type=Path, metavar="DIR", help="output directory")
+    bench_command = command("bench", help="speed against error, and how the cost scales",
+                            description="Time every reflection method and measure its error against the "
+                                        "planar reference; writes report.md, results.json, "
+                                        "speed_vs_error.png and scaling.png. Ctrl-C stops and writes "
+                                        "what is done, marked partial.")
+    bench_command.add_argument("--scenes", nargs="+", metavar="SCENE",
+                               help="scenes to measure (default: default hall dense; with --quick: default hall)")
+    bench_command.add_argument("--sizes", nargs="+", type=size_argument, metavar="WxH",
+                               help="image sizes (default: 640x360 1280x720; with --quick: 320x180)")
+    bench_command.add_argument("--quick", action="store_true",
+                               help="fewer runs, scenes, sizes and triangle counts: a couple of minutes on a CPU")
+    bench_command.add_argument("--runs", type=positive_int_argument, metavar="N",
+                               help="timed frames per configuration (default 15; with --quick 3)")
+    _add_out(bench_command)
+    _add_gl_backend(bench_command)
+    bench_command.set_defaults(run=run_bench)
+
+    hard = command("hardcases", help="the views and settings that stress SSPR, in both encodings",
+                   description="Render every hard case (sspr_gl/tools/hardcases.py) in each encoding, "
+                               "measure it against the planar reference and write report.md and "
+                               "results.json. Ctrl-C stops and writes what is done, marked partial.")
+    _add_out(hard)
     _add_gl_backend(hard)
     hard.set_defaults(run=run_hardcases)
 
-    tuner = commands.add_parser(
-        "tune", help="search the SSPR parameters against the planar reference under a time budget",
-        description="Search the parameters (optuna TPE, seeded) for the lowest error of the final floor "
-                    "against the planar reference over several cameras, under a per-frame budget for the "
-                    "reflection; writes best.toml (a preset for sspr render --preset and the viewer), "
-                    "report.md, tuning.png and trials.json. Ctrl-C stops and writes the best so far.")
-    tuner.add_argument("scene", nargs="?", metavar="SCENE",
-                       help="a shipped scene's name or a path to a .toml file; default: default")
-    tuner.add_argument("--out", required=True, type=Path, metavar="DIR", help="output directory")
+    tuner = command("tune", help="search the SSPR parameters against the planar reference under a time budget",
+                    description="Search the parameters (optuna TPE, seeded) for the lowest error of the final "
+                                "floor against the planar reference over several cameras, under a per-frame "
+                                "budget for the reflection; writes best.toml (a preset for sspr render "
+                                "--preset and the viewer), report.md, tuning.png and trials.json. Ctrl-C "
+                                "stops after the trial under way and writes the best so far, marked partial.")
+    _add_scene(tuner)
+    _add_out(tuner)
     tuner.add_argument("--size", type=size_argument, default=(1280, 720), metavar="WxH",
                        help="image size in pixels (default 1280x720)")
-    views = tuner.add_mutually_exclusive_group()
-    views.add_argument("--cameras", type=positive_int_argument, default=5, metavar="N",
-                       help="the scene's camera and N - 1 views around it (orbit, height and pitch, "
-                            "from --seed; default 5)")
-    views.add_argument("--camera-file", type=Path, metavar="FILE",
-                       help="a TOML file of [[cameras]] tables (position, target; up, fov_y, near, far "
-                            "default to the scene camera's)")
+    cameras = tuner.add_mutually_exclusive_group()
+    cameras.add_argument("--cameras", type=positive_int_argument, default=5, metavar="N",
+                         help="the scene's camera and N - 1 views around it (orbit, height and pitch, "
+                              "from --seed; default 5)")
+    cameras.add_argument("--camera-file", type=file_argument, metavar="FILE",
+                         help="a TOML file of [[cameras]] tables (position, target; up, fov_y, near, far "
+                              "default to the scene camera's)")
     budget = tuner.add_mutually_exclusive_group()
-    budget.add_argument("--budget-ms", type=float, metavar="MS",
+    budget.add_argument("--budget-ms", type=positive_float_argument, metavar="MS",
                         help="settings whose reflection takes longer per frame are infeasible")
-    budget.add_argument("--budget-fraction", type=float, metavar="F",
+    budget.add_argument("--budget-fraction", type=positive_float_argument, metavar="F",
                         help="a budget relative to the machine: F times the scene pass's time, measured "
                              "in the same run (e.g. 0.5)")
     tuner.add_argument("--trials", type=positive_int_argument, default=100, metavar="N", help="trials (default 100)")
     tuner.add_argument("--params", metavar="a,b,...",
-                       help="the parameters to search, comma-separated (default: " + ", ".join(tune.DEFAULT_SEARCH) + ")")
-    tuner.add_argument("--seed", type=int, default=0, metavar="N",
+                       help="the parameters to search, comma-separated (default: " + ", ".join(tune.DEFAULT_SEARCH)
+                            + ")")
+    tuner.add_argument("--seed", type=seed_argument, default=0, metavar="N",
                        help="seeds the cameras and the sampler (default 0)")
-    tuner.add_argument("--set", action="append", default=[], metavar="name=value", dest="assignments",
-                       help="a starting parameter (repeatable); the truth is an ideal mirror in the floor "
-                            "with the starting floor look (noise, SSPR intensity, FinalColor)")
+    _add_set(tuner, "a starting parameter (repeatable); the truth is an ideal mirror in the floor with the "
+                    "starting floor look (noise, SSPR intensity, FinalColor)")
     _add_gl_backend(tuner)
     tuner.set_defaults(run=run_tune)
 
-    listing = commands.add_parser("params", help="list the parameters, their defaults and ranges",
-                                  description="Print the parameter table (Markdown).")
+    listing = command("params", help="list the parameters, their defaults and ranges",
+                      description="Print the parameter table (Markdown).")
     listing.set_defaults(run=lambda args: print(params_module.markdown_table()))
     return parser
+
+
+def value_options(parser: argparse.ArgumentParser) -> set[str]:
+    """Every option string, of the parser and its subcommands, that takes a value."""
+    options = set()
+    for action in parser._actions:
+        if isinstance(action, argparse._SubParsersAction):
+            for subparser in action.choices.values():
+                options |= value_options(subparser)
+        elif action.option_strings and action.nargs != 0:
+            options.update(action.option_strings)
+    return options
+
+
+def joined_negative_values(parser: argparse.ArgumentParser, argv: list[str]) -> list[str]:
+    """`--camera-pos -3,1,2` as `--camera-pos=-3,1,2`: argparse takes a value that starts with
+    "-" for an option unless it is a plain negative number, so a negative vector, size or seed
+    written as users write it would be refused as a missing value."""
+    takes_value = value_options(parser)
+    joined, index = [], 0
+    while index < len(argv):
+        token = argv[index]
+        following = argv[index + 1] if index + 1 < len(argv) else None
+        if (token in takes_value and following is not None and following.startswith("-")
+                and following not in takes_value and following[1:2] not in ("", "-")
+                and not following[1:2].isalpha()):
+            joined.append(f"{token}={following}")
+            index += 2
+        else:
+            joined.append(token)
+            index += 1
+    return joined
 
 
 def run_render(args) -> None:
@@ -212,8 +321,22 @@ def run_render(args) -> None:
     outputs["render.json"] = lambda path: path.write_text(json.dumps(record, indent=2) + "\n")
     if args.dump:
         outputs["buffers.npz"] = lambda path: save_npz(path, frame.buffers)
-    write_outputs(args.out, outputs)
+    write_outputs(args.out, outputs, owned=RENDER_OUTPUTS)
     print(f"wrote {', '.join(outputs)} to {args.out}")
+
+
+def run_view(args) -> None:
+    if args.screenshot is not None and args.frames is None:
+        raise UserError("--screenshot needs --frames")
+    from .viewer.state import ViewerState  # the viewer's modules load glfw and imgui: only for `view`
+    from .viewer.window import run
+
+    state = ViewerState.of(load_scene(args.scene))
+    if args.preset is not None:
+        state.load_preset(args.preset)
+    for assignment in args.assignments:
+        state.set_text(assignment, Path.cwd())
+    run(state, args.size, args.frames, args.screenshot)
 
 
 def run_bench(args) -> None:
@@ -222,22 +345,23 @@ def run_bench(args) -> None:
         load_scene(name)  # an unknown or broken scene fails now, not an hour in
     ctx = create_headless_context(args.gl_backend)
     try:
-        data = bench.run(ctx, plan)
+        with report.Interruption() as interruption:
+            data = bench.run(ctx, plan, args.command_line, interruption)
     finally:
         ctx.release()
-    write_outputs(args.out, bench.outputs(data, args.command_line))
-    print(f"wrote report.md, results.json, speed_vs_error.png, scaling.png to {args.out}")
+    bench.write(args.out, data)
+    print(f"wrote {', '.join(bench.OUTPUTS)} to {args.out}")
 
 
 def run_hardcases(args) -> None:
     ctx = create_headless_context(args.gl_backend)
     try:
-        results = hardcases.run(ctx)
-        info = renderer_info(ctx)
+        with report.Interruption() as interruption:
+            data = hardcases.run(ctx, args.command_line, interruption)
     finally:
         ctx.release()
-    write_outputs(args.out, hardcases.outputs(results, info, args.command_line))
-    print(f"wrote report.md, results.json to {args.out}")
+    hardcases.write(args.out, data)
+    print(f"wrote {', '.join(hardcases.OUTPUTS)} to {args.out}")
 
 
 def run_tune(args) -> None:
@@ -247,9 +371,6 @@ def run_tune(args) -> None:
         raise UserError("--set method=planar: the planar method is the reference itself; tune sspr or ssr")
     scene.plane_height(start)
     start.noise_texture_path()
-    for flag, value in (("--budget-ms", args.budget_ms), ("--budget-fraction", args.budget_fraction)):
-        if value is not None and not (math.isfinite(value) and value > 0):
-            raise UserError(f"{flag}: expected a positive number, got {value:g}")
     search = tune.search_specs(None if args.params is None else [n.strip() for n in args.params.split(",")])
     cameras = (tune.read_camera_file(args.camera_file, scene) if args.camera_file
                else tune.sample_cameras(scene.camera, scene.floor.height, args.cameras, args.seed))
@@ -257,16 +378,15 @@ def run_tune(args) -> None:
                      budget_ms=args.budget_ms, budget_fraction=args.budget_fraction)
     ctx = create_headless_context(args.gl_backend)
     try:
-        data = tune.run(ctx, scene, start, cameras, plan)
+        with report.Interruption() as interruption:
+            data = tune.run(ctx, scene, start, cameras, plan, args.command_line, interruption)
     finally:
         ctx.release()
-    write_outputs(args.out, tune.tune_outputs(data, args.command_line))
     settings = data["settings"]
-    if data["interrupted"]:
-        print(f"interrupted after {len(data['trials'])} trials")
     print(f"best error {settings['best']['error']:.5f} at {settings['best']['cost_ms']:.3f} ms "
-          f"(default {settings['default']['error']:.5f} at {settings['default']['cost_ms']:.3f} ms); "
-          f"wrote best.toml, report.md, tuning.png, trials.json to {args.out}")
+          f"(default {settings['default']['error']:.5f} at {settings['default']['cost_ms']:.3f} ms)")
+    tune.write(args.out, data)
+    print(f"wrote {', '.join(tune.OUTPUTS)} to {args.out}")
 
 
 def render_record(scene, frame: Frame, ctx, timer) -> dict:
@@ -278,7 +398,7 @@ def render_record(scene, frame: Frame, ctx, timer) -> dict:
         "plane_y": frame.view.plane_y,
         "camera": dataclasses.asdict(scene.camera),
         "matrices": {"convention": "column vectors: clip = proj @ view @ [x, y, z, 1]",
-                     "view": frame.view.view.tolist(), "proj": frame.view.proj.tolist()},
+                     "view": frame.view.eye_from_world.tolist(), "proj": frame.view.clip_from_eye.tolist()},
         "renderer": renderer_info(ctx),
         "timing": {"clock": timer.clock, "after": "one warm-up frame", "passes_ms": timer.medians()},
         "triangles": scene.triangle_count,
@@ -287,7 +407,8 @@ def render_record(scene, frame: Frame, ctx, timer) -> dict:
 
 def main(argv: list[str] | None = None) -> int:
     argv = sys.argv[1:] if argv is None else argv
-    args = build_parser().parse_args(argv)
+    parser = build_parser()
+    args = parser.parse_args(joined_negative_values(parser, argv))
     args.command_line = shlex.join(["sspr", *argv])
     return exit_status("sspr", lambda: args.run(args))
 

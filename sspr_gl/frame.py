@@ -3,7 +3,7 @@
 The Renderer owns the GPU side of one scene. It uploads the scene once and keeps its targets,
 re-making them only when the size changes; each reflection method is made on its first use and
 re-makes its own targets only when its size does, so only the methods in use hold memory. A
-frame itself sets uniforms and dispatches, and creates no GPU object.
+frame itself sets state, uniforms and dispatches, and creates no GPU object.
 """
 
 from __future__ import annotations
@@ -16,13 +16,15 @@ import numpy as np
 from .gl.depth import use_reversed_z
 from .gl.readback import read_depth, read_rgba
 from .params import Params
-from .passes import REFLECTION_METHODS
+from .passes import REFLECTION_METHODS, ReflectionMethod
 from .passes.floor import FloorPass
 from .passes.scene_pass import ScenePass
 from .passes.targets import FrameTargets, remade
 from .scene import Camera, Scene
-from .timing import NoTimer
+from .timing import FRAME_PASSES, NoTimer, Timer
 from .view import FrameView
+
+SCENE_PASS, FLOOR_PASS = FRAME_PASSES
 
 
 @dataclass
@@ -42,11 +44,10 @@ class Frame:
 class Renderer:
     def __init__(self, ctx: moderngl.Context, scene: Scene):
         self.ctx = ctx
-        use_reversed_z(ctx)
         self.scene = scene
         self.scene_pass = ScenePass(ctx, scene)
         self.floor_pass = FloorPass(ctx, scene)
-        self.methods = {}
+        self.methods: dict[str, ReflectionMethod] = {}
         self.targets: FrameTargets | None = None
         self.reflection: moderngl.Texture | None = None  # the last frame's, for the viewer to show
 
@@ -56,7 +57,7 @@ class Renderer:
         self.scene_pass.upload(scene)
         self.scene = scene
 
-    def method(self, name: str):
+    def method(self, name: str) -> ReflectionMethod:
         if name not in self.methods:
             self.methods[name] = REFLECTION_METHODS[name](self.ctx, self.scene_pass)
         return self.methods[name]
@@ -69,33 +70,37 @@ class Renderer:
                 method.release_targets()
 
     def draw(self, size: tuple[int, int], params: Params | None = None, camera: Camera | None = None,
-             *, timer=None) -> FrameView:
+             *, timer: Timer | None = None, method: ReflectionMethod | None = None) -> FrameView:
         """Draw one frame at `size` (width, height) and read nothing back: for timing and for
         showing. The scene's own params and camera unless given; a `timer` (see timing.py) times
-        each pass, and without one nothing waits on the GPU."""
-        view, _, _ = self._draw(size, params or self.scene.params, camera, timer, dump=False)
+        each pass, and without one nothing waits on the GPU. `method` draws the reflection with a
+        method object of the caller's instead of the one `params.method` names."""
+        view, _, _ = self._draw(size, params or self.scene.params, camera, timer, method, dump=False)
         return view
 
     def render(self, size: tuple[int, int], params: Params | None = None, camera: Camera | None = None,
-               *, timer=None, dump: bool = False) -> Frame:
+               *, timer: Timer | None = None, method: ReflectionMethod | None = None, dump: bool = False) -> Frame:
         """Draw one frame as `draw` does and read back the final image and the reflection, and
         with `dump` every buffer the passes read and wrote."""
         params = params or self.scene.params
-        view, reflection, buffers = self._draw(size, params, camera, timer, dump)
+        view, reflection, buffers = self._draw(size, params, camera, timer, method, dump)
         return Frame(view=view, params=params, final=read_rgba(self.targets.color),
                      reflection=read_rgba(reflection), buffers=buffers)
 
-    def _draw(self, size, params: Params, camera, timer, dump):
+    def _draw(self, size, params: Params, camera, timer, method, dump):
         timer = timer or NoTimer()
         view = FrameView.of(camera or self.scene.camera, size, self.scene.plane_height(params))
         targets = self.targets = remade(self.targets, size, lambda size: FrameTargets(self.ctx, size))
-        method = self.method(params.method)
+        method = method or self.method(params.method)
+        # Every frame sets the GL state it depends on, so that what else shares the context (the
+        # viewer's UI, a test) cannot change how it draws.
+        use_reversed_z(self.ctx)
 
-        with timer.measure("scene"):
+        with timer.measure(SCENE_PASS):
             self.scene_pass.run(targets, view)
         reflection = self.reflection = method.run(targets, view, params, timer)
         buffers = self._dump_buffers(targets, view, method, reflection) if dump else None
-        with timer.measure("floor"):
+        with timer.measure(FLOOR_PASS):
             self.floor_pass.run(targets, view, reflection, params)
         timer.end_frame()
         return view, reflection, buffers
@@ -106,8 +111,8 @@ class Renderer:
             "color": read_rgba(targets.color),
             "depth": read_depth(targets.depth),
             "reflection": read_rgba(reflection),
-            "view": view.view.astype(np.float32),
-            "proj": view.proj.astype(np.float32),
+            "view": view.eye_from_world.astype(np.float32),
+            "proj": view.clip_from_eye.astype(np.float32),
             "plane_y": np.float32(view.plane_y),
             "rt_size": np.array(reflection.size, np.int32),
             **method.dump(),

@@ -1,22 +1,18 @@
 """Writing results: PNGs from OpenGL-ordered arrays, and a set of files that appears whole or not
-at all."""
+at all, with nothing of an earlier run left beside it."""
 
 from __future__ import annotations
 
 import os
+import signal
+from collections.abc import Callable, Iterable
+from contextlib import contextmanager
 from pathlib import Path
 
 import numpy as np
 from PIL import Image
 
 from .errors import UserError
-
-
-def table_number(value, digits: int = 3) -> str:
-    """A number for a Markdown report's table: `digits` decimals (none from 1000 up), "-" for none."""
-    if value is None:
-        return "-"
-    return f"{value:.{digits}f}" if abs(value) < 1000 else f"{value:.0f}"
 
 
 def unpremultiply(rgba: np.ndarray) -> np.ndarray:
@@ -37,22 +33,39 @@ def save_npz(path: Path, arrays: dict) -> None:
         np.savez_compressed(file, **arrays)
 
 
-def write_outputs(directory: Path, outputs: dict) -> None:
-    """Write every output under a temporary name, then move them all into place."""
+@contextmanager
+def _ctrl_c_held():
+    """Ctrl-C waits until the block is done (the set of files is moved into place whole)."""
+    held = signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGINT})
+    try:
+        yield
+    finally:
+        signal.pthread_sigmask(signal.SIG_SETMASK, held)
+
+
+def write_outputs(directory: Path, outputs: dict[str, Callable[[Path], None]], owned: Iterable[str] = (),
+                  flag: str = "--out") -> None:
+    """Write every output under a temporary name, then move them all into place and remove the
+    files of `owned` (the names this kind of run may write) that this run does not write, so
+    that nothing of an earlier run is left beside its outputs. `flag` is what gave `directory`,
+    for the messages."""
     try:
         directory.mkdir(parents=True, exist_ok=True)
     except OSError as error:
-        raise UserError(f"--out {directory}: cannot create the directory: {error}") from None
+        raise UserError(f"{flag} {directory}: cannot create the directory: {error}") from None
     staged = []
     try:
         for name, write in outputs.items():
             temporary = directory / f".{name}.{os.getpid()}.partial"
             staged.append((temporary, directory / name))
             write(temporary)
-        for temporary, final in staged:
-            os.replace(temporary, final)
+        with _ctrl_c_held():
+            for temporary, final in staged:
+                os.replace(temporary, final)
+            for stale in set(owned) - set(outputs):
+                (directory / stale).unlink(missing_ok=True)
     except OSError as error:
-        raise UserError(f"--out {directory}: cannot write: {error}") from None
+        raise UserError(f"{flag} {directory}: cannot write: {error}") from None
     finally:
         for temporary, _ in staged:
             temporary.unlink(missing_ok=True)

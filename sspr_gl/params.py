@@ -13,7 +13,7 @@ import math
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from . import resources
+from . import resources, textures
 from .errors import UserError
 
 # Scene files keep each group where a Unity user would look for it: the SSPRRender script's
@@ -148,19 +148,10 @@ class Params:
     def to_json(self) -> dict:
         return {name: getattr(self, name) for name in SPECS}
 
-    def noise_texture_path(self) -> Path:
-        """The image file `noise_texture` names."""
-        if _is_shipped_name(self.noise_texture):
-            path = resources.textures_dir() / f"{self.noise_texture}.png"
-            if not path.is_file():
-                shipped = ", ".join(resources.shipped_texture_names())
-                raise UserError(f"noise_texture: no shipped texture named {self.noise_texture!r} "
-                                f"(shipped: {shipped})")
-            return path
-        path = Path(self.noise_texture)
-        if not path.is_file():
-            raise UserError(f"noise_texture: file not found: {path}")
-        return path
+    def noise_texture_path(self, where: str = "noise_texture") -> Path:
+        """The image file `noise_texture` names, its header checked (textures.py); `where` names
+        what set it, for the message."""
+        return texture_path(self.noise_texture, where)
 
 
 SPECS: dict[str, Spec] = {}
@@ -237,8 +228,32 @@ def parse_assignments(assignments: list[str], base: Params, cwd: Path) -> Params
         value = parse_text(spec, text.strip(), f"--set {name}")
         if spec.kind == "texture":
             value = anchor_texture(value, cwd)
+            texture_path(value, f"--set {name}")
         changes[name] = value
     return base.replace(**changes)
+
+
+def texture_path(value: str, where: str) -> Path:
+    """The image file a texture parameter names (a shipped name or a path), checked to be one
+    that can be read."""
+    if _is_shipped_name(value):
+        path = resources.textures_dir() / f"{value}.png"
+        if not path.is_file():
+            shipped = ", ".join(resources.shipped_texture_names())
+            raise UserError(f"{where}: no shipped texture named {value!r} (shipped: {shipped})")
+    else:
+        path = Path(value)
+        if not path.is_file():
+            raise UserError(f"{where}: file not found: {path}")
+    textures.check_image(path, where)
+    return path
+
+
+def parse_params(assignments=(), base: Params | None = None) -> Params:
+    """Parameters from `name=value` strings, written as `--set` takes them ("rt_scale=1",
+    "final_color=1,0.9,0.8"), over `base` (the defaults unless given): the Python API's way to
+    make them. Relative texture paths are anchored at the working directory."""
+    return parse_assignments(list(assignments), base or Params(), Path.cwd())
 
 
 def _is_shipped_name(value: str) -> bool:

@@ -7,22 +7,46 @@
   sides.
 
 Every timer keeps each pass's time for every frame it saw; `medians()` is what reports use, and
-every report also names the timer's `clock`.
+every report also names the timer's `clock`. `time_frames` is how the bench and the tuner time a
+setting.
 """
 
 from __future__ import annotations
 
+import contextlib
 import cProfile
 import pstats
 import statistics
 import time
 from collections import defaultdict
+from collections.abc import Callable, Iterator
 from contextlib import contextmanager
+from typing import TYPE_CHECKING, Protocol
 
 import moderngl
 
 from .gl import raw
 from .gl.context import is_software_renderer
+
+if TYPE_CHECKING:
+    from .frame import Renderer
+    from .params import Params
+    from .scene import Camera
+
+
+# The passes every frame has, whatever its reflection method; every other pass a timer sees is the
+# method's.
+FRAME_PASSES = ("scene", "floor")
+
+
+class Timer(Protocol):
+    """What a frame is timed with: each pass runs inside `measure(name)`, and `end_frame` follows
+    every frame."""
+    clock: str  # what the times are, in words, for every report that shows them
+
+    def measure(self, name: str) -> contextlib.AbstractContextManager[None]: ...
+
+    def end_frame(self) -> None: ...
 
 
 class WallTimer:
@@ -88,9 +112,10 @@ class QueryTimer:
 
 class NoTimer:
     """For the frames nobody times: no glFinish, no queries."""
+    clock = "not timed"
 
     @contextmanager
-    def measure(self, name: str):
+    def measure(self, name: str) -> Iterator[None]:
         yield
 
     def end_frame(self):
@@ -99,6 +124,28 @@ class NoTimer:
 
 def timer_for(ctx: moderngl.Context) -> WallTimer | QueryTimer:
     return WallTimer(ctx) if is_software_renderer(ctx) else QueryTimer(ctx)
+
+
+def time_frames(renderer: Renderer, size: tuple[int, int], params: Params, warmup: int, runs: int,
+                camera: Camera | None = None, beside: dict[str, Callable[[], None]] | None = None) -> dict:
+    """Median per-pass times of `runs` frames after `warmup` untimed ones; the reflection method's
+    share of them, and the whole frame's. Each of `beside` (name -> a call) runs after every
+    frame and is timed on its own, so that it and the frame are timed under the same load."""
+    timer, beside_timer = timer_for(renderer.ctx), timer_for(renderer.ctx)
+    for run in range(warmup + runs):
+        timed = run >= warmup
+        renderer.draw(size, params, camera, timer=timer if timed else None)
+        for name, call in (beside or {}).items():
+            with beside_timer.measure(name) if timed else contextlib.nullcontext():
+                call()
+        beside_timer.end_frame()
+    passes = timer.medians()
+    return {
+        "passes_ms": passes,
+        "reflection_ms": sum(ms for name, ms in passes.items() if name not in FRAME_PASSES),
+        "frame_ms": sum(passes.values()),
+        **({"beside_ms": beside_timer.medians()} if beside else {}),
+    }
 
 
 # What a frame may call in moderngl that makes a GPU object (a texture, a buffer, a compiled
@@ -113,13 +160,14 @@ def cpu_side_per_frame(draw, frames: int) -> dict:
     """The Python work of `frames` calls of `draw` (warm frames, no timer), under cProfile.
 
     Every call into moderngl's C extension (module `mgl`: uniform writes, binds, dispatches,
-    draws) and every raw GL call (gl/raw.py: the driver's clears) is counted as GL time: on a software renderer the GPU work runs inside those calls
-    and cannot be told apart from the driver's own CPU cost, so it is all left out. What is left,
-    the time spent in Python frames and in other C calls (numpy), is the per-frame CPU cost of
-    the renderer's own code; the profiler's overhead makes it an upper bound, and so do the
-    software renderer's threads where they share the CPU with it. Also counts the function calls
-    per frame (which no contention changes: the same at every size when no Python work scales
-    with pixels) and the moderngl calls that make a GPU object or compile a shader."""
+    draws) and every raw GL call (gl/raw.py: the driver's clears) is counted as GL time: on a
+    software renderer the GPU work runs inside those calls and cannot be told apart from the
+    driver's own CPU cost, so it is all left out. What is left, the time spent in Python frames
+    and in other C calls (numpy), is the per-frame CPU cost of the renderer's own code; the
+    profiler's overhead makes it an upper bound, and so do the software renderer's threads where
+    they share the CPU with it. Also counts the function calls per frame (which no contention
+    changes: the same at every size when no Python work scales with pixels) and the moderngl
+    calls that make a GPU object or compile a shader."""
     profile = cProfile.Profile()
     profile.enable()
     for _ in range(frames):

@@ -1,4 +1,10 @@
-"""What every pass of a frame reads about the view: size, matrices, the reflection plane."""
+"""What every pass of a frame reads about the view: size, matrices, the reflection plane.
+
+Matrices are named for what they map: `clip_from_eye @ eye_from_world` takes a world point to
+clip space. "Relative" coordinates are world coordinates minus the camera's position: the
+mirror math runs in them, so that its matrices stay small however far the world is from the
+origin and float32 on the GPU keeps them.
+"""
 
 from __future__ import annotations
 
@@ -7,7 +13,10 @@ from functools import cached_property
 
 import numpy as np
 
+from .errors import UserError
 from .scene import Camera
+
+FLOAT32_MAX = float(np.finfo(np.float32).max)
 
 
 def mirror_matrix(plane_y: float) -> np.ndarray:
@@ -21,15 +30,27 @@ def mirror_matrix(plane_y: float) -> np.ndarray:
 class FrameView:
     """A frame's view. The matrices derived from it are computed once per frame, on first use
     (cached_property writes the instance's __dict__, which a frozen dataclass allows)."""
-    size: tuple[int, int]  # (width, height) of the full-size targets
-    view: np.ndarray       # float64, column vectors: clip = proj @ view @ p
-    proj: np.ndarray
+    size: tuple[int, int]         # (width, height) of the full-size targets
+    eye_from_world: np.ndarray    # float64, column vectors
+    clip_from_eye: np.ndarray
     camera: Camera
     plane_y: float
 
     @classmethod
     def of(cls, camera: Camera, size: tuple[int, int], plane_y: float) -> FrameView:
-        return cls(size, camera.view(), camera.projection(size[0] / size[1]), camera, plane_y)
+        view = cls(size, camera.eye_from_world(), camera.clip_from_eye(size[0] / size[1]), camera, plane_y)
+        view.check_float32()
+        return view
+
+    def check_float32(self) -> None:
+        """Refuse a view whose GPU matrices float32 cannot hold (a near plane or field of view so
+        small, or a world so far out, that an entry overflows), before any pass uploads one."""
+        uploaded = {"the projection": self.clip_from_eye, "the mirror": self.mirror_clip_from_ndc,
+                    "the unprojection": self.relative_from_clip, "the plane": np.array([self.plane_y])}
+        for what, matrix in uploaded.items():
+            if not np.all(np.isfinite(matrix)) or np.abs(matrix).max() > FLOAT32_MAX:
+                raise UserError(f"camera: {what} of this view does not fit in float32 (camera {self.camera}, "
+                                f"plane y = {self.plane_y:g}): bring near, fov_y or the plane into range")
 
     @property
     def sees_mirror(self) -> bool:
@@ -38,26 +59,24 @@ class FrameView:
         return self.camera.position[1] > self.plane_y
 
     @cached_property
-    def view_proj(self) -> np.ndarray:
-        return self.proj @ self.view
+    def clip_from_world(self) -> np.ndarray:
+        return self.clip_from_eye @ self.eye_from_world
 
     @cached_property
-    def clip_from_camera(self) -> np.ndarray:
-        """proj @ view for camera-relative points (world minus the camera's position): its entries
-        stay small however far the world is from the origin, so float32 on the GPU keeps them."""
-        rotation = self.view.copy()
+    def clip_from_relative(self) -> np.ndarray:
+        rotation = self.eye_from_world.copy()
         rotation[:3, 3] = 0.0
-        return self.proj @ rotation
+        return self.clip_from_eye @ rotation
 
     @cached_property
-    def camera_from_clip(self) -> np.ndarray:
-        return np.linalg.inv(self.clip_from_camera)
+    def relative_from_clip(self) -> np.ndarray:
+        return np.linalg.inv(self.clip_from_relative)
 
     @cached_property
     def mirror_clip_from_ndc(self) -> np.ndarray:
         """Homogeneous NDC of a point -> clip coordinates of its mirror image about the plane, in
-        camera-relative coordinates, where the plane is y = -camera_height."""
-        return self.clip_from_camera @ mirror_matrix(-self.camera_height) @ self.camera_from_clip
+        relative coordinates, where the plane is y = -camera_height."""
+        return self.clip_from_relative @ mirror_matrix(-self.camera_height) @ self.relative_from_clip
 
     @property
     def camera_height(self) -> float:

@@ -1,10 +1,11 @@
 """One GL context for the whole session (as moderngl's own tests do), made through the backend
 SSPR_GL_BACKEND names (egl by default: `SSPR_GL_BACKEND=osmesa pytest` runs the suite on OSMesa),
-current and free of GL errors around every test that uses it; numpy set to raise on any
-floating-point error."""
+current, free of GL errors and with its state reset around every test that uses it; numpy set
+to raise on any floating-point error. Shared helpers are in support.py."""
 
 import textwrap
 
+import moderngl
 import numpy as np
 import pytest
 
@@ -33,8 +34,24 @@ def gl_clean(request):
     # leaves none current (OSMesa) or the released one (EGL).
     context.__enter__()
     assert context.error == "GL_NO_ERROR"
+    reset_state(context)
     yield
     assert context.error == "GL_NO_ERROR"
+    reset_state(context)
+
+
+def reset_state(ctx):
+    """The context's fixed-function state back to GL's defaults, as moderngl's own conftest does:
+    what a test (or a frame) leaves set must not reach the next test. A Renderer sets what it
+    needs at the start of every frame, so a reset never changes how it draws."""
+    ctx.blend_func = moderngl.DEFAULT_BLENDING
+    ctx.blend_equation = moderngl.FUNC_ADD
+    ctx.enable_only(moderngl.NOTHING)
+    ctx.depth_func = "<"
+    ctx.front_face = "ccw"
+    ctx.cull_face = "back"
+    ctx.wireframe = False
+    ctx.polygon_offset = 0.0, 0.0
 
 
 @pytest.fixture(autouse=True)
@@ -51,23 +68,6 @@ def write_scene(tmp_path):
         path.write_text(textwrap.dedent(text))
         return path
     return write
-
-
-GPU_FACTORIES = ("buffer", "texture", "texture_array", "depth_texture", "framebuffer", "renderbuffer", "program",
-                 "compute_shader", "vertex_array", "query", "sampler")
-
-
-def record_gpu_objects(ctx, monkeypatch, record):
-    """Call record(factory name, object) for every GPU object made through the context."""
-    context_type = type(ctx)
-    for name in GPU_FACTORIES:
-        original = getattr(context_type, name)
-
-        def recording(self, *args, _original=original, _name=name, **kwargs):
-            made = _original(self, *args, **kwargs)
-            record(_name, made)
-            return made
-        monkeypatch.setattr(context_type, name, recording)
 
 
 @pytest.fixture(scope="session")

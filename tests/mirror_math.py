@@ -12,9 +12,9 @@ def world_from_depth(inv_view_proj: np.ndarray, uv: np.ndarray, depth: np.ndarra
     return world[..., :3] / world[..., 3:]
 
 
-def project(view_proj: np.ndarray, points: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+def project(clip_from_world: np.ndarray, points: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """Screen uv (..., 2) of world points (..., 3), and clip w (> 0 in front of the camera)."""
-    clip = np.concatenate([points, np.ones_like(points[..., :1])], axis=-1) @ view_proj.T
+    clip = np.concatenate([points, np.ones_like(points[..., :1])], axis=-1) @ clip_from_world.T
     return clip[..., :2] / clip[..., 3:] * 0.5 + 0.5, clip[..., 3]
 
 
@@ -33,11 +33,11 @@ def rt_sources(buffers: dict) -> dict:
     uv = (np.stack([x, y], -1) + 0.5) / [width, height]
     texel = (2 * np.stack([x, y], -1) + 1) * [full_w, full_h] // (2 * np.array([width, height]))
     depth = buffers["depth"][texel[..., 1], texel[..., 0]].astype(np.float64)
-    view_proj = buffers["proj"].astype(np.float64) @ buffers["view"].astype(np.float64)
+    clip_from_world = buffers["proj"].astype(np.float64) @ buffers["view"].astype(np.float64)
     exact_uv = (texel + 0.5) / [full_w, full_h]
-    world = world_from_depth(np.linalg.inv(view_proj), exact_uv, depth)
+    world = world_from_depth(np.linalg.inv(clip_from_world), exact_uv, depth)
     world[depth <= 0.0] = np.nan
-    return {"uv": uv, "world": world, "view_proj": view_proj}
+    return {"uv": uv, "world": world, "clip_from_world": clip_from_world}
 
 
 def smoothstep(edge0, edge1, x):
@@ -52,6 +52,6 @@ def polygon_mask(corners_px: np.ndarray, size: tuple[int, int]) -> np.ndarray:
     following = np.roll(corners_px, -1, axis=0)
     orientation = np.sign(np.sum(corners_px[:, 0] * following[:, 1] - following[:, 0] * corners_px[:, 1]))
     inside = np.ones((height, width), bool)
-    for a, b in zip(corners_px, following):
+    for a, b in zip(corners_px, following, strict=True):
         inside &= ((b[0] - a[0]) * (y - a[1]) - (b[1] - a[1]) * (x - a[0])) * orientation >= 0
     return inside

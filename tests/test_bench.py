@@ -4,9 +4,9 @@ are the ones the results say."""
 import json
 
 from PIL import Image
+from support import run_sspr
 
-from sspr_gl.bench import configurations
-from test_cli import run_sspr
+from sspr_gl.tools.bench import configurations
 
 
 def test_quick_bench_writes_report_results_and_plots(tmp_path):
@@ -29,10 +29,10 @@ def test_quick_bench_writes_report_results_and_plots(tmp_path):
     assert triangles[0] < 20_000 and triangles[-1] > 200_000
     assert len(data["resolution_scaling"]) == 9
 
-    # The floor pass timed beside every SSPR row (and no other), and every row's memory at its RT size.
+    # The bandwidth baseline timed beside every SSPR row (and no other), and every row's memory at its RT size.
     sspr_rows = [row for row in data["results"] if row["method"] == "sspr"]
-    assert all(row["floor_ms"] > 0 for row in sspr_rows)
-    assert not any("floor_ms" in row for row in data["results"] if row["method"] != "sspr")
+    assert all(row["beside_ms"]["bandwidth_baseline"] > 0 for row in sspr_rows)
+    assert not any("beside_ms" in row for row in data["results"] if row["method"] != "sspr")
     for row in sspr_rows:
         layers = 2 if row["settings"].get("encoding") == "exact" else 1
         texels = row["rt_size"][0] * row["rt_size"][1]
@@ -46,7 +46,7 @@ def test_quick_bench_writes_report_results_and_plots(tmp_path):
     report = (out / "report.md").read_text()
     assert data["device"]["GL_RENDERER"] in report and data["clock"] in report
     assert report.count("| default | 48x32 |") == len(labels) + len(sspr_rows) + 1 + len(data["cpu_side"])
-    for section in ("## Against the bandwidth floor", "## GPU memory", "SSPR cheaper than planar",
+    for section in ("## Against the bandwidth baseline", "## GPU memory", "SSPR cheaper than planar",
                     "rt_scale 2 ns/texel", "## CPU side per frame"):
         assert section in report
     for name in ("speed_vs_error.png", "scaling.png"):

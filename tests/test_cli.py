@@ -1,24 +1,15 @@
 """`sspr render` end to end: what it writes, and how it refuses bad input (exit 2, one message,
 nothing half-written)."""
 
-import contextlib
-import io
 import json
-import subprocess
-import sys
 
 import numpy as np
 import pytest
 from PIL import Image
+from support import run_in_process, run_sspr
 
-from sspr_gl import cli
 from sspr_gl.passes.sspr import decode_sources
 from sspr_gl.scene.camera import Camera
-
-
-def run_sspr(*args, cwd=None):
-    return subprocess.run([sys.executable, "-m", "sspr_gl", *map(str, args)],
-                          capture_output=True, text=True, cwd=cwd, timeout=120)
 
 
 def test_render_writes_images_record_and_dump(tmp_path):
@@ -38,8 +29,8 @@ def test_render_writes_images_record_and_dump(tmp_path):
     assert "llvmpipe" in record["renderer"]["GL_RENDERER"] or record["renderer"]["GL_RENDERER"]
     assert set(record["timing"]["passes_ms"]) == {"scene", "sspr_clear", "sspr_project", "sspr_resolve", "floor"}
     camera = Camera(position=(0.5, 2.5, 6.0), target=(0.0, 0.6, 0.0), fov_y=45.0, near=0.1, far=60.0)
-    assert np.allclose(record["matrices"]["view"], camera.view())
-    assert np.allclose(record["matrices"]["proj"], camera.projection(96 / 64))
+    assert np.allclose(record["matrices"]["view"], camera.eye_from_world())
+    assert np.allclose(record["matrices"]["proj"], camera.clip_from_eye(96 / 64))
 
     dump = np.load(out / "buffers.npz")
     expected = {"color": ("float32", (64, 96, 4)), "depth": ("float32", (64, 96)),
@@ -48,7 +39,7 @@ def test_render_writes_images_record_and_dump(tmp_path):
                 "proj": ("float32", (4, 4)), "plane_y": ("float32", ()), "rt_size": ("int32", (2,))}
     assert {key: (str(dump[key].dtype), dump[key].shape) for key in dump.files} == expected
     assert np.array_equal(dump["source"], decode_sources(dump["hash"]))
-    assert np.allclose(dump["proj"] @ dump["view"], camera.projection(1.5) @ camera.view(), atol=1e-6)
+    assert np.allclose(dump["proj"] @ dump["view"], camera.clip_from_eye(1.5) @ camera.eye_from_world(), atol=1e-6)
     depth = dump["depth"]
     assert depth.max() > 0.0 and depth.min() == 0.0  # objects and background (reversed-Z)
     # Row 0 is the bottom of the image: the floor-level objects are low, the sky is at the top.
@@ -70,7 +61,8 @@ def test_scene_file_params_and_set_flags_combine(tmp_path):
 BAD_SCENES = {
     "unknown key": ('[camera]\nposition = [0, 1, 5]\ntarget = [0, 0, 0]\nzoom = 2\n[light]\ndirection = [0, -1, 0]\n',
                     "[camera]", "'zoom'"),
-    "wrong type": ('[camera]\nposition = [0, 1, 5]\ntarget = [0, 0, 0]\nfov_y = "wide"\n[light]\ndirection = [0, -1, 0]\n',
+    "wrong type": ('[camera]\nposition = [0, 1, 5]\ntarget = [0, 0, 0]\nfov_y = "wide"\n'
+                   '[light]\ndirection = [0, -1, 0]\n',
                    "[camera] fov_y", "wide"),
     "missing mesh": ('[camera]\nposition = [0, 1, 5]\ntarget = [0, 0, 0]\n[light]\ndirection = [0, -1, 0]\n'
                      '[[objects]]\nname = "statue"\nmesh = "nowhere.ply"\n', "objects[0]", "nowhere.ply"),
@@ -160,17 +152,6 @@ def test_missing_gl_driver_is_one_message_with_the_install_hint(tmp_path, monkey
     assert code == 2
     assert "libegl1 libegl-mesa0 libgl1-mesa-dri" in stderr and stderr.count("\n") == 1
     assert not (tmp_path / "out").exists()
-
-
-def run_in_process(argv):
-    """cli.main in this process (no interpreter start-up); returns (exit code, stderr)."""
-    stderr = io.StringIO()
-    with contextlib.redirect_stderr(stderr), contextlib.redirect_stdout(io.StringIO()):
-        try:
-            code = cli.main(argv)
-        except SystemExit as exit_:
-            code = exit_.code
-    return code, stderr.getvalue()
 
 
 def test_reference_flag_writes_the_reference_its_error_map_and_metrics(tmp_path):

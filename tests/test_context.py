@@ -10,7 +10,7 @@ import re
 import numpy as np
 import pytest
 from PIL import Image
-from test_cli import run_in_process, run_sspr
+from support import run_in_process, run_sspr
 
 import sspr_gl.gl.context
 import sspr_gl.gl.osmesa

@@ -1,7 +1,7 @@
 """Drawing a frame creates no GPU object: only a change of size or RT size re-makes targets."""
 
 import pytest
-from conftest import record_gpu_objects
+from support import record_gpu_objects
 
 from sspr_gl.frame import Renderer
 from sspr_gl.params import SPECS

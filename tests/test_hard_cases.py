@@ -8,14 +8,14 @@ import numpy as np
 import pytest
 from hypothesis import HealthCheck, example, given, settings
 from hypothesis import strategies as st
-
 from mirror_math import mirror, project, rt_sources
-from sspr_gl import hardcases
+
 from sspr_gl.frame import Renderer
-from sspr_gl.metrics import world_from_depth
 from sspr_gl.params import ENCODINGS, SPECS
 from sspr_gl.scene import Camera
 from sspr_gl.scene.loader import load_scene_text
+from sspr_gl.tools import hardcases
+from sspr_gl.tools.metrics import world_from_depth
 
 CASES = {case.name: case for case in hardcases.CASES}
 
@@ -93,7 +93,7 @@ def test_far_geometry_is_placed_to_a_fraction_of_a_unit(ctx):
     case = CASES["far geometry, near 0.01"]
     renderer = hardcases.renderer_for(ctx, case)
     frame = renderer.render((160, 90), dump=True)
-    world = world_from_depth(frame.buffers["depth"], frame.view.view_proj)
+    world = world_from_depth(frame.buffers["depth"], frame.view.clip_from_world)
     on_face = (frame.buffers["depth"] > 0) & (np.abs(world[..., 2] + 9750.0) < 50.0)
     assert on_face.sum() >= 100
     assert np.abs(world[on_face][:, 2] + 9750.0).max() < 0.05
@@ -142,9 +142,9 @@ def parameters():
 PLANE_MARGIN = 1e-5
 
 
-def stretched_targets(world, view_proj, plane_y, forward_y, params) -> np.ndarray:
+def stretched_targets(world, clip_from_world, plane_y, forward_y, params) -> np.ndarray:
     """Where each source's mirror image lands, in RT uv, with the LR stretch: float64 numpy."""
-    clip = np.concatenate([mirror(world, plane_y), np.ones((len(world), 1))], axis=1) @ view_proj.T
+    clip = np.concatenate([mirror(world, plane_y), np.ones((len(world), 1))], axis=1) @ clip_from_world.T
     ndc = clip[:, :2] / clip[:, 3:]
     beyond = np.clip(np.abs(ndc[:, 0]) - params.lr_stretch_threshold, 0.0, 1.0)
     ndc[:, 0] *= 1.0 + (world[:, 1] - plane_y) * max(-forward_y, 0.0) * beyond * params.lr_stretch_intensity
@@ -174,7 +174,7 @@ def test_any_view_mirrors_back_and_the_exact_pick_is_the_lowest(box_and_wall, ca
     chosen = buffers["source"][written[:, 0], written[:, 1]]
     world = sources["world"][chosen[:, 1], chosen[:, 0]]
     assert np.isfinite(world).all() and (world[:, 1] > frame.view.plane_y - PLANE_MARGIN).all()
-    target = stretched_targets(world, sources["view_proj"], frame.view.plane_y, forward_y, params) * size
+    target = stretched_targets(world, sources["clip_from_world"], frame.view.plane_y, forward_y, params) * size
     assert np.abs(target - (written[:, ::-1] + 0.5)).max() <= 2.0  # the footprint reaches one texel
 
     if params.encoding == "exact":
@@ -185,10 +185,10 @@ def test_any_view_mirrors_back_and_the_exact_pick_is_the_lowest(box_and_wall, ca
         cand_world = sources["world"][candidates[:, 0], candidates[:, 1]]
         above = cand_world[:, 1] > frame.view.plane_y + PLANE_MARGIN  # surely reflected
         cand_world = cand_world[above]
-        _, w = project(sources["view_proj"], mirror(cand_world, frame.view.plane_y))
+        _, w = project(sources["clip_from_world"], mirror(cand_world, frame.view.plane_y))
         in_front = w > 0
         cand_world = cand_world[in_front]
-        cand_uv = stretched_targets(cand_world, sources["view_proj"], frame.view.plane_y, forward_y, params)
+        cand_uv = stretched_targets(cand_world, sources["clip_from_world"], frame.view.plane_y, forward_y, params)
         cand_target = cand_uv * size - 0.5
         corner = np.floor(cand_target)
         margin = 1e-3

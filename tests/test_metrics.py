@@ -7,10 +7,10 @@ import numpy as np
 import pytest
 from scipy import ndimage
 
-from sspr_gl import metrics
 from sspr_gl.frame import Renderer
-from sspr_gl.view import mirror_matrix
 from sspr_gl.scene import load_scene
+from sspr_gl.tools import metrics
+from sspr_gl.view import mirror_matrix
 
 
 def test_rmse_and_psnr_are_exact():
@@ -142,10 +142,10 @@ def test_availability_matches_a_ray_caster_on_occluded_and_off_screen_regions(ct
     assert (on_screen & ~available_truth).sum() > 100, "the case must have mirror points hidden from the camera"
     assert available_truth.sum() > 500
 
-    view_proj = frame.view.view_proj
-    floor = metrics.floor_mask(frame.buffers["depth"], view_proj, scene.floor)
-    available = metrics.available_mask(frame.buffers["depth"], reference.buffers["mirror_depth"], view_proj,
-                                       view_proj @ mirror_matrix(0.0), scene.camera.position, floor)
+    clip_from_world = frame.view.clip_from_world
+    floor = metrics.floor_mask(frame.buffers["depth"], clip_from_world, scene.floor)
+    available = metrics.available_mask(frame.buffers["depth"], reference.buffers["mirror_depth"], clip_from_world,
+                                       clip_from_world @ mirror_matrix(0.0), scene.camera.position, floor)
     for computed, truth in ((floor, floor_truth), (available, available_truth)):
         boundary = ndimage.binary_dilation(truth, np.ones((3, 3), bool)) & \
             ~ndimage.binary_erosion(truth, np.ones((3, 3), bool))

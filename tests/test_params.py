@@ -4,10 +4,11 @@ import math
 from pathlib import Path
 
 import pytest
+from PIL import Image
 
 from sspr_gl.errors import UserError
-from sspr_gl.passes import REFLECTION_METHODS
 from sspr_gl.params import SPECS, Params, coerce, markdown_table, parse_assignments
+from sspr_gl.passes import REFLECTION_METHODS
 
 
 def test_defaults_are_valid_and_documented():
@@ -64,6 +65,8 @@ def test_follow_target_none_spellings():
 
 
 def test_set_flags_parse_as_the_command_line_writes_them(tmp_path):
+    (tmp_path / "my").mkdir()
+    Image.new("RGB", (4, 4)).save(tmp_path / "my" / "noise.png")
     params = parse_assignments(["rt_scale=4", "final_color=0.5, 1, 1", "follow_target=none",
                                 "noise_texture=my/noise.png", "fade_vertical=0"], Params(), tmp_path)
     assert params.rt_scale == 4 and params.final_color == (0.5, 1.0, 1.0) and params.follow_target is None

@@ -1,4 +1,4 @@
-"""The bench's performance instruments: the bandwidth floor pass reads what the SSPR reads and
+"""The bench's performance instruments: the bandwidth baseline pass reads what the SSPR reads and
 writes one uint per texel, the memory listing matches what each method's layout must hold, the
 CPU-side counter sees a GPU object made in a frame, and the crossover is where the two series
 cross."""
@@ -8,28 +8,28 @@ import math
 import numpy as np
 import pytest
 
-from sspr_gl.bench import crossovers, memory_of
 from sspr_gl.gl.readback import read_depth, read_uint
-from sspr_gl.passes.bandwidth_floor import BandwidthFloor
 from sspr_gl.timing import cpu_side_per_frame
+from sspr_gl.tools.bandwidth_baseline import BandwidthBaseline
+from sspr_gl.tools.bench import crossovers, memory_of
 
 SIZE = (50, 31)  # odd, so every RT scale rounds up
 
 
 @pytest.mark.parametrize("rt_size", [(50, 31), (25, 16), (13, 8)])
-def test_bandwidth_floor_writes_the_depth_under_each_rt_texel(ctx, renderers, rt_size):
+def test_bandwidth_baseline_writes_the_depth_under_each_rt_texel(ctx, renderers, rt_size):
     renderer = renderers("default")
     renderer.draw(SIZE)
-    floor = BandwidthFloor(ctx)
-    floor.run(renderer.targets, rt_size)
+    baseline = BandwidthBaseline(ctx)
+    baseline.run(renderer.targets, rt_size)
     depth = read_depth(renderer.targets.depth)
     # The texel under each RT texel's centre, the rule of screen.glsl in integers.
     rows = ((2 * np.arange(rt_size[1]) + 1) * SIZE[1]) // (2 * rt_size[1])
     columns = ((2 * np.arange(rt_size[0]) + 1) * SIZE[0]) // (2 * rt_size[0])
     expected = depth[np.ix_(rows, columns)].view(np.uint32)
-    np.testing.assert_array_equal(read_uint(floor.output), expected)
+    np.testing.assert_array_equal(read_uint(baseline.output), expected)
     assert (expected != 0).any() and (expected == 0).any()  # both geometry and background under it
-    floor.release()
+    baseline.release()
 
 
 def _bytes(rows):
@@ -55,7 +55,8 @@ def test_sspr_memory_is_its_projection_layers_and_reflection_at_rt_size(renderer
 def test_planar_holds_a_full_size_colour_and_depth_and_ssr_only_its_reflection(renderers):
     renderer = renderers("default")
     renderer.draw(SIZE, renderer.scene.params.replace(method="planar"))
-    assert _bytes(memory_of(renderer, "planar")["method"]) == {"targets.color": 50 * 31 * 4, "targets.depth": 50 * 31 * 4}
+    assert _bytes(memory_of(renderer, "planar")["method"]) == {"targets.color": 50 * 31 * 4,
+                                                                "targets.depth": 50 * 31 * 4}
     renderer.draw(SIZE, renderer.scene.params.replace(method="ssr", rt_scale=2))
     assert _bytes(memory_of(renderer, "ssr")["method"]) == {"reflection": 25 * 16 * 4}
 
@@ -76,7 +77,8 @@ def test_a_warm_frame_makes_no_gpu_object_and_the_counter_would_see_one(ctx, ren
 
 def _series(sspr_ms, planar_ms, triangles=(10_000, 1_000_000)):
     return [{"triangles": count, "size": [64, 32], "label": label, "reflection_ms": ms}
-            for label, times in (("sspr", sspr_ms), ("planar", planar_ms)) for count, ms in zip(triangles, times)]
+            for label, times in (("sspr", sspr_ms), ("planar", planar_ms))
+            for count, ms in zip(triangles, times, strict=True)]
 
 
 def test_crossover_is_interpolated_in_log_space_and_says_when_there_is_none():

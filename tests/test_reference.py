@@ -1,13 +1,13 @@
 """The planar reference and the SSR peer against the mirror math."""
 
 import numpy as np
+from mirror_math import mirror, polygon_mask, project
 from scipy import ndimage
 from scipy.spatial import ConvexHull
+from support import BOX_SCENE, FRONT_FACE
 
-from mirror_math import mirror, polygon_mask, project
 from sspr_gl.frame import Renderer
 from sspr_gl.scene import load_scene
-from test_sspr_geometry import BOX_SCENE, FRONT_FACE
 
 BOX_CORNERS = np.array([[x, y, z] for x in (-0.5, 0.5) for y in (0.0, 1.0) for z in (-0.5, 0.5)])
 ONE_PIXEL = np.ones((3, 3), bool)
@@ -22,7 +22,7 @@ def test_planar_reference_is_the_mirrored_box(ctx, write_scene):
     scene = load_scene(write_scene(BOX_SCENE.format(extra="")))
     size = (200, 150)
     frame = Renderer(ctx, scene).render(size, scene.params.replace(method="planar"), dump=True)
-    uv, w = project(frame.view.view_proj, mirror(BOX_CORNERS, frame.view.plane_y))
+    uv, w = project(frame.view.clip_from_world, mirror(BOX_CORNERS, frame.view.plane_y))
     assert (w > 0).all()
     expected = convex_hull_mask(uv * size, size)  # a convex solid's image is its corners' hull
     shown = frame.reflection[..., 3] > 0
@@ -32,7 +32,7 @@ def test_planar_reference_is_the_mirrored_box(ctx, write_scene):
 
     # The mirror shows the box's front face lit as the front face is lit in the world.
     front = ndimage.binary_erosion(mirrored(frame, FRONT_FACE, size), ONE_PIXEL, iterations=2)
-    scene_front = ndimage.binary_erosion(polygon_mask(project(frame.view.view_proj, FRONT_FACE)[0] * size, size),
+    scene_front = ndimage.binary_erosion(polygon_mask(project(frame.view.clip_from_world, FRONT_FACE)[0] * size, size),
                                          ONE_PIXEL, iterations=2)
     mirrored_colour = np.median(frame.reflection[front][:, :3], axis=0)
     world_colour = np.median(frame.buffers["color"][scene_front][:, :3], axis=0)
@@ -40,7 +40,7 @@ def test_planar_reference_is_the_mirrored_box(ctx, write_scene):
 
 
 def mirrored(frame, face, size):
-    uv, _ = project(frame.view.view_proj, mirror(face, frame.view.plane_y))
+    uv, _ = project(frame.view.clip_from_world, mirror(face, frame.view.plane_y))
     return polygon_mask(uv * size, size)
 
 

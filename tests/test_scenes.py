@@ -4,6 +4,7 @@ the plane follows its target."""
 import numpy as np
 import pytest
 import trimesh
+from PIL import Image
 
 from sspr_gl import resources
 from sspr_gl.scene import load_scene
@@ -82,6 +83,8 @@ def test_plane_follows_the_target_base_plus_offset(write_scene):
 def test_mesh_files_load_relative_to_the_scene(write_scene, tmp_path):
     (tmp_path / "meshes").mkdir()
     trimesh.creation.box(extents=[1, 2, 1]).export(tmp_path / "meshes" / "block.ply")
+    (tmp_path / "textures").mkdir()
+    Image.new("RGB", (8, 8)).save(tmp_path / "textures" / "mine.png")
     scene = load_scene(write_scene("""
         [camera]
         position = [0, 2, 8]

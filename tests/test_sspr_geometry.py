@@ -4,49 +4,16 @@ or from the scene's known geometry, never from another render."""
 
 import numpy as np
 import pytest
-from scipy import ndimage
-
 from mirror_math import mirror, polygon_mask, project, rt_sources, smoothstep
+from scipy import ndimage
+from support import BOX_SCENE, FRONT_FACE, WALL
+
 from sspr_gl.errors import UserError
 from sspr_gl.frame import Renderer
 from sspr_gl.params import ENCODINGS, PROJECTION_BUFFERS
 from sspr_gl.passes.sspr import rt_size
 from sspr_gl.passes.sspr.targets import EMPTY_HASH
 from sspr_gl.scene import Camera, load_scene
-
-# A unit box on the floor, seen from the front and above; its front face is the plane z = 0.5.
-# Fades and LR stretch are off so that only the mirror geometry decides where texels land.
-BOX_SCENE = """
-    [camera]
-    position = [0.0, 1.6, 4.0]
-    target = [0.0, 0.3, 0.0]
-    fov_y = 50.0
-    [light]
-    direction = [0.0, -1.0, -0.5]
-    [floor]
-    extent = [20.0, 20.0]
-    [sspr]
-    lr_stretch_intensity = 0.0
-    fade_vertical = 0.0
-    fade_horizontal = 0.0
-    [[objects]]
-    name = "box"
-    shape = "box"
-    size = [1.0, 1.0, 1.0]
-    position = [0.0, 0.5, 0.0]
-    color = [0.9, 0.1, 0.1]
-    {extra}
-"""
-# A tall wall behind the box: its sources compete with the box's for the box's mirror image.
-WALL = """
-    [[objects]]
-    name = "wall"
-    shape = "box"
-    size = [4.0, 3.0, 0.2]
-    position = [0.0, 1.5, -1.5]
-    color = [0.1, 0.1, 0.9]
-"""
-FRONT_FACE = np.array([[-0.5, 0.0, 0.5], [0.5, 0.0, 0.5], [0.5, 1.0, 0.5], [-0.5, 1.0, 0.5]])
 
 
 def written_mask(frame) -> np.ndarray:
@@ -61,8 +28,8 @@ def render(ctx, path, size, **changes):
 
 def mirrored_face_mask(frame, face=FRONT_FACE) -> np.ndarray:
     """RT texels inside the screen image of the face's mirror image."""
-    view_proj = frame.view.view_proj
-    uv, w = project(view_proj, mirror(face, frame.view.plane_y))
+    clip_from_world = frame.view.clip_from_world
+    uv, w = project(clip_from_world, mirror(face, frame.view.plane_y))
     assert (w > 0).all()
     return polygon_mask(uv * frame.reflection_size, frame.reflection_size)
 
@@ -121,7 +88,7 @@ def test_source_nearest_the_plane_wins(ctx, write_scene):
 
     sources = rt_sources(frame.buffers)
     on_wall = sources["world"][..., 2] < -1.0
-    target_uv, _ = project(sources["view_proj"], mirror(sources["world"][on_wall], frame.view.plane_y))
+    target_uv, _ = project(sources["clip_from_world"], mirror(sources["world"][on_wall], frame.view.plane_y))
     target = np.floor(target_uv * frame.reflection_size).astype(int)
     inside = (target >= 0).all(axis=1) & (target < frame.reflection_size).all(axis=1)
     wall_hits = box_image[target[inside, 1], target[inside, 0]]
@@ -155,7 +122,8 @@ def test_every_source_mirrors_back_to_where_it_was_written(ctx, renderers, scene
     assert np.isfinite(world).all(), "every written source must be a real surface point"
     assert (world[:, 1] > frame.view.plane_y).all(), "sources at or under the plane are never written"
 
-    clip = np.concatenate([mirror(world, frame.view.plane_y), np.ones((len(world), 1))], axis=1) @ sources["view_proj"].T
+    mirrored = mirror(world, frame.view.plane_y)
+    clip = np.concatenate([mirrored, np.ones((len(world), 1))], axis=1) @ sources["clip_from_world"].T
     ndc = clip[:, :2] / clip[:, 3:]
     if params.lr_stretch_intensity > 0:
         forward_y = -buffers["view"][2, 1]

@@ -4,18 +4,20 @@ through `sspr render` to the error it reported and loads in the viewer; the budg
 the cameras and bad input."""
 
 import json
+import os
+import signal
 
 import numpy as np
 import pytest
 from PIL import Image
+from support import run_in_process, run_sspr
 
-from sspr_gl import metrics, tune
-from sspr_gl.errors import UserError
+from sspr_gl.errors import Interrupted, UserError
 from sspr_gl.frame import Renderer
-from sspr_gl.output import write_outputs
 from sspr_gl.scene import load_scene
+from sspr_gl.tools import metrics, tune
+from sspr_gl.tools.report import Interruption
 from sspr_gl.viewer.state import ViewerState
-from test_cli import run_in_process, run_sspr
 
 SIZE = (160, 90)
 # Fades off and the strongest LR stretch from the screen centre out: the stretch smears the
@@ -95,7 +97,7 @@ def test_the_truth_is_the_floor_mirror_with_the_starting_look_so_hiding_the_refl
 
 def fixed_costs(monkeypatch, ms_by_rt_scale, scene_pass_ms):
     """A cost table in place of the measured one, so that the budget's outcome is exact."""
-    def measure(self, progress):
+    def measure(self, progress, interruption):
         self.costs = {(rt_scale,): [ms] * len(self.views) for rt_scale, ms in ms_by_rt_scale.items()}
         self.scene_pass_ms = scene_pass_ms
     monkeypatch.setattr(tune.Objective, "measure_costs", measure)
@@ -106,11 +108,16 @@ def small_plan(**changes):
     return tune.Plan(**{**plan, **changes})
 
 
+def run(ctx, scene, start, cameras, plan):
+    """tune.run as the CLI calls it, where no Ctrl-C comes."""
+    return tune.run(ctx, scene, start, cameras, plan, "sspr tune", Interruption())
+
+
 def test_a_relative_budget_makes_slower_settings_infeasible(ctx, monkeypatch):
     fixed_costs(monkeypatch, {1: 4.0, 2: 2.0, 4: 1.0, 8: 0.5}, scene_pass_ms=2.0)
     scene = load_scene("default")
     cameras = tune.sample_cameras(scene.camera, scene.floor.height, 2, seed=0)
-    data = tune.run(ctx, scene, scene.params.replace(**BAD_START), cameras, small_plan(budget_fraction=0.75))
+    data = run(ctx, scene, scene.params.replace(**BAD_START), cameras, small_plan(budget_fraction=0.75))
     assert data["budget_ms"] == 1.5
     assert data["settings"]["best"]["params"]["rt_scale"] in (4, 8)
     assert all(t["feasible"] == (t["params"]["rt_scale"] >= 4) for t in data["trials"])
@@ -122,30 +129,35 @@ def test_a_relative_budget_makes_slower_settings_infeasible(ctx, monkeypatch):
 
     # Other times with the same settings within the budget: the same search.
     fixed_costs(monkeypatch, {1: 9.0, 2: 1.6, 4: 1.4, 8: 0.1}, scene_pass_ms=2.0)
-    again = tune.run(ctx, scene, scene.params.replace(**BAD_START), cameras, small_plan(budget_fraction=0.75))
+    again = run(ctx, scene, scene.params.replace(**BAD_START), cameras, small_plan(budget_fraction=0.75))
     assert [t["params"] for t in again["trials"]] == [t["params"] for t in data["trials"]]
 
     with pytest.raises(UserError, match="even the cheapest setting takes 0.1 ms"):
-        tune.run(ctx, scene, scene.params, cameras, small_plan(budget_ms=0.05))
+        run(ctx, scene, scene.params, cameras, small_plan(budget_ms=0.05))
 
 
-def test_ctrl_c_stops_the_search_and_keeps_the_best_so_far(ctx, monkeypatch, tmp_path):
+def test_ctrl_c_stops_the_search_after_the_trial_under_way_and_keeps_the_best_so_far(ctx, monkeypatch, tmp_path):
     calls = []
     evaluate = tune.Objective.__call__
 
-    def interrupted_at_the_fifth(self, trial):
+    def ctrl_c_in_the_fifth(self, trial):
         calls.append(trial.number)
         if len(calls) == 5:
-            raise KeyboardInterrupt
+            os.kill(os.getpid(), signal.SIGINT)  # as a terminal's Ctrl-C
         return evaluate(self, trial)
-    monkeypatch.setattr(tune.Objective, "__call__", interrupted_at_the_fifth)
+    monkeypatch.setattr(tune.Objective, "__call__", ctrl_c_in_the_fifth)
     scene = load_scene("default")
     cameras = tune.sample_cameras(scene.camera, scene.floor.height, 2, seed=0)
-    data = tune.run(ctx, scene, scene.params.replace(**BAD_START), cameras, small_plan(trials=50))
-    assert data["interrupted"] and [t["number"] for t in data["trials"]] == [0, 1, 2, 3]
+    with Interruption() as interruption:
+        data = tune.run(ctx, scene, scene.params.replace(**BAD_START), cameras, small_plan(trials=50), "sspr tune",
+                        interruption)
+    assert data["partial"] == "interrupted after 5 of 50 trials"
+    assert [t["number"] for t in data["trials"]] == [0, 1, 2, 3, 4]
     assert data["settings"]["best"]["error"] == min(t["error"] for t in data["trials"])
-    write_outputs(tmp_path, tune.tune_outputs(data, "sspr tune"))
-    assert "(interrupted)" in (tmp_path / "report.md").read_text()
+    with pytest.raises(Interrupted, match="wrote a partial report"):
+        tune.write(tmp_path, data)
+    assert "Partial: interrupted after 5 of 50 trials" in (tmp_path / "report.md").read_text()
+    assert sorted(p.name for p in tmp_path.iterdir()) == sorted(tune.OUTPUTS)
 
 
 def test_sampled_cameras_are_seeded_around_the_scene_camera_and_above_the_floor():

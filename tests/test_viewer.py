@@ -7,8 +7,8 @@ import weakref
 import moderngl
 import numpy as np
 import pytest
-from conftest import record_gpu_objects
 from imgui_bundle import imgui, implot
+from support import record_gpu_objects
 
 from sspr_gl.errors import UserError
 from sspr_gl.frame import Renderer
@@ -19,7 +19,7 @@ from sspr_gl.scene import load_scene
 from sspr_gl.viewer import panel
 from sspr_gl.viewer.app import Viewer
 from sspr_gl.viewer.camera_rig import CameraRig
-from sspr_gl.viewer.state import VIEWS, ViewerState
+from sspr_gl.viewer.state import DISPLAY_MODES, ViewerState
 
 SIZE = (800, 300)
 
@@ -130,7 +130,7 @@ def test_sspr_intensity_zero_removes_the_reflection(viewer):
 
 
 def test_rt_scale_4_blurs_the_reflection(viewer):
-    viewer.state.set_view("reflection")
+    viewer.state.set_mode("reflection")
     images = {}
     for rt_scale in (1, 4):
         viewer.state.set("rt_scale", rt_scale)
@@ -158,7 +158,7 @@ def test_a_refused_value_leaves_the_parameters_as_they_were(viewer):
 def test_hash_view_shows_the_decoded_source_offsets(viewer, encoding, storage):
     viewer.state.set("encoding", encoding)
     viewer.state.set("projection_buffer", storage)
-    viewer.state.set_view("hash")
+    viewer.state.set_mode("hash")
     image = draw(viewer)
     sources = viewer.renderer.method("sspr").dump()["source"]  # numpy's decode of the same buffer
     rt_h, rt_w = sources.shape[:2]
@@ -178,16 +178,17 @@ def test_reference_error_and_split_views_against_the_planar_render(viewer, rende
     params = viewer.state.params
     final = renderers("default").render(SIZE, params).final[..., :3]
     reference = renderers("default").render(SIZE, params.replace(method="planar")).final[..., :3]
-    viewer.state.set_view("reference")
+    viewer.state.set_mode("reference")
     np.testing.assert_array_equal(scene_part(draw(viewer)), scene_part(reference))
 
-    viewer.state.set_view("split")
+    viewer.state.set_mode("split")
     split = draw(viewer)
     middle = SIZE[0] // 2
-    np.testing.assert_array_equal(split[:, panel.PANEL_WIDTH + 1:middle - 1], final[:, panel.PANEL_WIDTH + 1:middle - 1])
+    left = np.s_[:, panel.PANEL_WIDTH + 1:middle - 1]
+    np.testing.assert_array_equal(split[left], final[left])
     np.testing.assert_array_equal(split[:, middle + 1:], reference[:, middle + 1:])
 
-    viewer.state.set_view("error")
+    viewer.state.set_mode("error")
     error = scene_part(draw(viewer))
     differs = np.abs(scene_part(final) - scene_part(reference)).max(axis=-1) > 0.05
     assert differs.mean() > 0.01
@@ -197,25 +198,25 @@ def test_reference_error_and_split_views_against_the_planar_render(viewer, rende
 
 
 def test_views_the_method_lacks_fall_back_to_the_final_image(viewer):
-    viewer.state.set_view("hash")
+    viewer.state.set_mode("hash")
     viewer.state.set("method", "ssr")
-    assert "hash" not in viewer.state.views()
-    assert viewer.state.shown_view == "final"
-    assert set(viewer.state.views()) == set(VIEWS) - {"hash"}
+    assert "hash" not in viewer.state.modes()
+    assert viewer.state.shown_mode == "final"
+    assert set(viewer.state.modes()) == set(DISPLAY_MODES) - {"hash"}
 
 
 def test_resizing_many_times_keeps_the_gpu_objects_constant(viewer, ctx, monkeypatch):
     ledger = GpuLedger(ctx, monkeypatch)
     for view in ("hash", "error", "final"):  # every kind of target, made once
-        viewer.state.set_view(view)
+        viewer.state.set_mode(view)
         draw(viewer, (320, 200))
     first = ledger.unreleased()
     rng = np.random.default_rng(1)
     for _ in range(25):
-        viewer.state.set_view(rng.choice(["final", "error", "hash", "reflection"]))
+        viewer.state.set_mode(rng.choice(["final", "error", "hash", "reflection"]))
         viewer.state.set("rt_scale", int(rng.choice([1, 2, 4, 8])))
         draw(viewer, (int(rng.integers(64, 400)), int(rng.integers(48, 300))))
-    viewer.state.set_view("final")
+    viewer.state.set_mode("final")
     draw(viewer, (320, 200))
     assert len(ledger.gone) + len(ledger.alive) > first  # the resizes did re-make targets...
     assert ledger.unreleased() == first                   # ...and released every one they replaced
@@ -316,10 +317,10 @@ def test_only_the_methods_a_view_draws_hold_memory(viewer):
 
     draw(viewer, (320, 200))
     assert holding() == {"sspr"}
-    viewer.state.set_view("split")
+    viewer.state.set_mode("split")
     draw(viewer, (320, 200))
     assert holding() == {"sspr", "planar"}
-    viewer.state.set_view("final")
+    viewer.state.set_mode("final")
     viewer.state.set("method", "ssr")
     draw(viewer, (320, 200))
     assert holding() == {"ssr"}

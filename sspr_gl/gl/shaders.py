@@ -1,5 +1,7 @@
 """Loading GLSL from glsl/ by name, with a tiny `#include "file.glsl"` step.
 
+Every shader is compiled with the caller's defines and the binding points of gl/bindings.py.
+
 Each file is included once per program (a second include of it is dropped), and `#line`
 directives keep compiler messages pointing at the right file and line: the error message lists
 which source-string number is which file.
@@ -11,6 +13,7 @@ from functools import cache
 import moderngl
 
 from .. import resources
+from . import bindings
 
 INCLUDE = re.compile(r'^\s*#include\s+"([^"]+)"\s*$')
 
@@ -50,6 +53,7 @@ def shader_source(name: str, defines: dict[str, object] | None = None) -> tuple[
 
 
 def _compile(build, names: list[str], defines):
+    defines = {**(defines or {}), **bindings.glsl_defines()}
     sources, files = [], []
     for name in names:
         source, used = shader_source(name, defines)
@@ -59,7 +63,7 @@ def _compile(build, names: list[str], defines):
         return build(*sources)
     except moderngl.Error as error:
         legend = "; ".join(f"{name}: " + ", ".join(f"{i}={f}" for i, f in enumerate(used))
-                           for name, used in zip(names, files))
+                           for name, used in zip(names, files, strict=True))
         raise moderngl.Error(f"{error}\n(source-string numbers: {legend})") from None
 
 

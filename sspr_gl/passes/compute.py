@@ -30,17 +30,6 @@ class ShaderVariants:
         return self.compiled[key]
 
 
-def set_uniforms(shader: moderngl.ComputeShader, values: dict) -> None:
-    """Set those of `values` the shader uses: a variant's compiler drops the uniforms it does not
-    read (the fade, in the exact encoding's Project)."""
-    for name, value in values.items():
-        if shader.get(name, None) is not None:
-            if isinstance(value, bytes):
-                shader[name].write(value)
-            else:
-                shader[name].value = value
-
-
 def dispatch(shader: moderngl.ComputeShader, size: tuple[int, int]):
     """One invocation per texel of `size`; the shaders return early past the edge."""
     shader.run(math.ceil(size[0] / GROUP_SIZE), math.ceil(size[1] / GROUP_SIZE))

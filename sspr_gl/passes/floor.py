@@ -8,25 +8,22 @@ Writes: the floor into targets.framebuffer, depth-tested against the scene. Afte
 
 import moderngl
 import numpy as np
-from PIL import Image, UnidentifiedImageError
 
-from ..errors import UserError
+from .. import textures
 from ..gl import shaders
+from ..gl.bindings import TextureUnit
 from ..gl.context import upload_matrix
+from ..gl.uniforms import set_uniforms
 from ..params import Params
 from ..scene import Scene
 from ..view import FrameView
-from .scene_pass import set_light
+from .scene_pass import light_uniforms
 from .targets import FrameTargets
 
 
 def load_noise(ctx: moderngl.Context, path) -> moderngl.Texture:
     """A tiling RGBA8 texture from an image file; only its R and G channels are used."""
-    try:
-        with Image.open(path) as image:
-            pixels = np.asarray(image.convert("RGBA"))
-    except (OSError, UnidentifiedImageError) as error:
-        raise UserError(f"noise_texture: cannot read {path} as an image: {error}") from None
+    pixels = textures.read_rgba(path, "noise_texture")
     texture = ctx.texture(pixels.shape[1::-1], 4, np.ascontiguousarray(pixels[::-1]).tobytes())
     texture.build_mipmaps()
     texture.filter = (moderngl.LINEAR_MIPMAP_LINEAR, moderngl.LINEAR)
@@ -37,11 +34,9 @@ class FloorPass:
     def __init__(self, ctx: moderngl.Context, scene: Scene):
         self.ctx = ctx
         self.program = shaders.program(ctx, "floor.vert", "floor.frag")
-        set_light(self.program, scene)
-        self.program["floor_height"].value = scene.floor.height
-        self.program["floor_extent"].value = scene.floor.extent
-        self.program["floor_color"].value = scene.floor.color
-        self.program["noise_tile"].value = scene.floor.noise_tile
+        set_uniforms(self.program, {**light_uniforms(scene), "floor_height": scene.floor.height,
+                                    "floor_extent": scene.floor.extent, "floor_color": scene.floor.color,
+                                    "noise_tile": scene.floor.noise_tile})
         self.vertex_array = ctx.vertex_array(self.program, [])
         self.noise_name = None
         self.noise: moderngl.Texture | None = None
@@ -56,14 +51,15 @@ class FloorPass:
 
     def run(self, targets: FrameTargets, view: FrameView, reflection: moderngl.Texture, params: Params):
         self._use_noise(params)
-        program = self.program
-        program["view_proj"].write(upload_matrix(view.view_proj))
-        program["viewport_size"].value = targets.size
-        program["noise_intensity"].value = params.noise_intensity
-        program["sspr_intensity"].value = params.sspr_intensity
-        program["final_color"].value = params.final_color
-        reflection.use(0)
-        self.noise.use(1)
+        set_uniforms(self.program, {
+            "clip_from_world": upload_matrix(view.clip_from_world),
+            "viewport_size": targets.size,
+            "noise_intensity": params.noise_intensity,
+            "sspr_intensity": params.sspr_intensity,
+            "final_color": params.final_color,
+        })
+        reflection.use(TextureUnit.REFLECTION)
+        self.noise.use(TextureUnit.NOISE)
         targets.framebuffer.use()
         self.ctx.enable_only(moderngl.DEPTH_TEST)
         self.vertex_array.render(moderngl.TRIANGLE_STRIP, vertices=4)

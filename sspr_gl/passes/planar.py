@@ -32,7 +32,7 @@ class PlanarReflection:
         self.targets = remade(self.targets, frame.size, lambda size: FrameTargets(self.ctx, size))
         with timer.measure("planar"):
             if view.sees_mirror:
-                self.scene_pass.draw(self.targets.framebuffer, view.view_proj @ mirror_matrix(view.plane_y),
+                self.scene_pass.draw(self.targets.framebuffer, view.clip_from_world @ mirror_matrix(view.plane_y),
                                      (0.0, 0.0, 0.0, 0.0), clip_plane=(0.0, 1.0, 0.0, -view.plane_y))
             else:
                 self.targets.framebuffer.use()

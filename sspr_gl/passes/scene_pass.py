@@ -13,6 +13,7 @@ import numpy as np
 from ..gl import shaders
 from ..gl.context import upload_matrix
 from ..gl.depth import BACKGROUND_DEPTH
+from ..gl.uniforms import set_uniforms
 from ..scene import Scene
 from ..view import FrameView
 from .targets import FrameTargets
@@ -36,10 +37,10 @@ def bake(scene: Scene) -> tuple[np.ndarray, np.ndarray]:
     return np.concatenate(vertices), np.concatenate(indices)
 
 
-def set_light(program: moderngl.Program, scene: Scene):
-    program["light_direction"].value = scene.light.direction
-    program["light_color"].value = scene.light.color
-    program["ambient"].value = scene.light.ambient
+def light_uniforms(scene: Scene) -> dict:
+    """What glsl/lighting.glsl reads."""
+    return {"light_direction": scene.light.direction, "light_color": scene.light.color,
+            "ambient": scene.light.ambient}
 
 
 class ScenePass:
@@ -47,7 +48,7 @@ class ScenePass:
         self.ctx = ctx
         self.scene = scene
         self.program = shaders.program(ctx, "scene.vert", "scene.frag")
-        set_light(self.program, scene)
+        set_uniforms(self.program, light_uniforms(scene))
         vertices, indices = bake(scene)
         self.vertex_array = None
         if len(indices):
@@ -65,19 +66,19 @@ class ScenePass:
         self.scene = scene
 
     def run(self, targets: FrameTargets, view: FrameView):
-        self.draw(targets.framebuffer, view.view_proj, (*self.scene.background, 1.0))
+        self.draw(targets.framebuffer, view.clip_from_world, (*self.scene.background, 1.0))
 
-    def draw(self, framebuffer: moderngl.Framebuffer, view_proj: np.ndarray, clear_color,
+    def draw(self, framebuffer: moderngl.Framebuffer, clip_from_world: np.ndarray, clear_color,
              clip_plane: tuple[float, float, float, float] | None = None):
-        """Clear `framebuffer` to `clear_color` and draw the objects through `view_proj`, keeping
+        """Clear `framebuffer` to `clear_color` and draw the objects through `clip_from_world`, keeping
         only what lies on the positive side of `clip_plane` (a, b, c, d: ax + by + cz + d >= 0)."""
         framebuffer.use()
         framebuffer.clear(*clear_color, depth=BACKGROUND_DEPTH)
         if self.vertex_array is None:
             return
         self.ctx.enable_only(moderngl.DEPTH_TEST)
-        self.program["view_proj"].write(upload_matrix(view_proj))
-        self.program["clip_plane"].value = clip_plane or (0.0, 0.0, 0.0, 1.0)
+        set_uniforms(self.program, {"clip_from_world": upload_matrix(clip_from_world),
+                                    "clip_plane": clip_plane or (0.0, 0.0, 0.0, 1.0)})
         if clip_plane is not None:
             self.ctx.enable_direct(GL_CLIP_DISTANCE0)
         self.vertex_array.render(moderngl.TRIANGLES)

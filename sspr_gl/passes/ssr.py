@@ -9,7 +9,9 @@ Writes: its reflection at RT size: premultiplied RGBA, alpha 1 where a ray hit, 
 import moderngl
 import numpy as np
 
+from ..gl.bindings import ImageUnit, TextureUnit
 from ..gl.context import upload_matrix
+from ..gl.uniforms import set_uniforms
 from ..params import Params
 from ..view import FrameView
 from .compute import compute_shader, dispatch
@@ -30,21 +32,22 @@ class ScreenSpaceRayMarch:
     def run(self, frame: FrameTargets, view: FrameView, params: Params, timer) -> moderngl.Texture:
         size = scaled_size(frame.size, params.rt_scale)
         self.reflection = remade(self.reflection, size, lambda size: reflection_texture(self.ctx, size))
-        shader = self.shader
-        shader["view"].write(upload_matrix(view.view))
-        shader["proj"].write(upload_matrix(view.proj))
-        shader["inv_proj"].write(upload_matrix(np.linalg.inv(view.proj)))
-        shader["plane_y"].value = view.plane_y
-        shader["near"].value = view.camera.near
-        shader["max_steps"].value = params.ssr_max_steps
-        shader["stride"].value = params.ssr_stride
-        shader["thickness"].value = params.ssr_thickness
-        shader["max_distance"].value = params.ssr_max_distance
-        frame.depth.use(0)
-        frame.color.use(1)
-        self.reflection.bind_to_image(0, read=False, write=True)
+        set_uniforms(self.shader, {
+            "eye_from_world": upload_matrix(view.eye_from_world),
+            "clip_from_eye": upload_matrix(view.clip_from_eye),
+            "eye_from_clip": upload_matrix(np.linalg.inv(view.clip_from_eye)),
+            "plane_y": view.plane_y,
+            "near": view.camera.near,
+            "max_steps": params.ssr_max_steps,
+            "stride": params.ssr_stride,
+            "thickness": params.ssr_thickness,
+            "max_distance": params.ssr_max_distance,
+        })
+        frame.depth.use(TextureUnit.SCENE_DEPTH)
+        frame.color.use(TextureUnit.SCENE_COLOR)
+        self.reflection.bind_to_image(ImageUnit.OUTPUT, read=False, write=True)
         with timer.measure("ssr"):
-            dispatch(shader, size)
+            dispatch(self.shader, size)
         # The floor pass samples the reflection; a dump reads it back.
         self.ctx.memory_barrier(moderngl.TEXTURE_FETCH_BARRIER_BIT | moderngl.TEXTURE_UPDATE_BARRIER_BIT)
         return self.reflection

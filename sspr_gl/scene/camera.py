@@ -1,9 +1,14 @@
 """The camera and the matrix convention of the whole project.
 
-Matrices are float64 numpy arrays for column vectors: clip = proj @ view @ [x, y, z, 1].
-pyrr builds them for row vectors (p @ M), so its view matrix is transposed here, once; the GPU
-gets them through gl.context.upload_matrix. World space is y up. The projection is reversed-Z
-(see gl/depth.py), which pyrr does not build.
+Matrices are float64 numpy arrays for column vectors: clip = clip_from_eye @ eye_from_world @
+[x, y, z, 1]. pyrr builds them for row vectors (p @ M), so its look-at matrix is transposed
+here, once; the GPU gets them through gl.context.upload_matrix. World space is y up. The
+projection is reversed-Z (see gl/depth.py), which pyrr does not build.
+
+A camera the GPU cannot draw through is refused when it is made: its coordinates within the
+world (limits.WORLD_LIMIT), a field of view in FOV_RANGE, and far / near at most MAX_DEPTH_RATIO
+(float32 depth keeps its relative precision over any range, but past that the projection's
+entries leave float32's range).
 """
 
 from dataclasses import dataclass
@@ -12,6 +17,18 @@ import numpy as np
 import pyrr
 
 from ..errors import UserError
+from .limits import WORLD_LIMIT
+
+FOV_RANGE = (0.01, 179.0)  # degrees, vertical
+MAX_DEPTH_RATIO = 1e9
+
+
+class CameraError(UserError):
+    """A camera refused; `problem` says why without saying where the camera came from."""
+
+    def __init__(self, problem: str):
+        super().__init__(f"camera: {problem}")
+        self.problem = problem
 
 
 @dataclass(frozen=True)
@@ -24,29 +41,37 @@ class Camera:
     far: float = 100.0
 
     def __post_init__(self):
+        for key in ("position", "target", "up"):
+            vector = np.asarray(getattr(self, key), float)
+            if vector.shape != (3,) or not np.all(np.isfinite(vector)) or np.abs(vector).max() > WORLD_LIMIT:
+                raise CameraError(f"{key} must be three finite numbers within ±{WORLD_LIMIT:g}, "
+                                  f"got {getattr(self, key)}")
         forward = np.subtract(self.target, self.position)
-        if not np.all(np.isfinite([*self.position, *self.target, *self.up, self.fov_y, self.near, self.far])):
-            raise UserError("camera: every value must be a finite number")
         if np.linalg.norm(forward) < 1e-9:
-            raise UserError("camera: position and target are the same point")
-        if np.linalg.norm(np.cross(forward / np.linalg.norm(forward), self.up)) < 1e-6:
-            raise UserError("camera: up is zero or parallel to the view direction")
-        if not 0.0 < self.fov_y < 180.0:
-            raise UserError(f"camera: fov_y must be between 0 and 180 degrees, got {self.fov_y}")
-        if not 0.0 < self.near < self.far:
-            raise UserError(f"camera: need 0 < near < far, got near={self.near}, far={self.far}")
+            raise CameraError("position and target are the same point")
+        up = np.asarray(self.up, float)
+        if np.linalg.norm(up) == 0.0 or np.linalg.norm(np.cross(forward / np.linalg.norm(forward),
+                                                                 up / np.linalg.norm(up))) < 1e-6:
+            raise CameraError("up is zero or parallel to the view direction")
+        if not FOV_RANGE[0] <= self.fov_y <= FOV_RANGE[1]:
+            raise CameraError(f"fov_y must be {FOV_RANGE[0]:g} .. {FOV_RANGE[1]:g} degrees, got {self.fov_y}")
+        if not 0.0 < self.near < self.far <= WORLD_LIMIT:
+            raise CameraError(f"need 0 < near < far <= {WORLD_LIMIT:g}, got near={self.near}, far={self.far}")
+        if self.far / self.near > MAX_DEPTH_RATIO:
+            raise CameraError(f"far / near must be at most {MAX_DEPTH_RATIO:g}, got near={self.near}, "
+                              f"far={self.far}")
 
     @property
     def forward(self) -> np.ndarray:
         direction = np.subtract(self.target, self.position)
         return direction / np.linalg.norm(direction)
 
-    def view(self) -> np.ndarray:
+    def eye_from_world(self) -> np.ndarray:
         return pyrr.matrix44.create_look_at(
             np.asarray(self.position, float), np.asarray(self.target, float), np.asarray(self.up, float),
             dtype=np.float64).T
 
-    def projection(self, aspect: float) -> np.ndarray:
+    def clip_from_eye(self, aspect: float) -> np.ndarray:
         """Perspective for reversed-Z with a [0, 1] clip range (gl/depth.py): NDC z, which is the
         stored depth, is 1 at the near plane and 0 at the far one."""
         focal = 1.0 / np.tan(np.radians(self.fov_y) / 2.0)

@@ -11,7 +11,9 @@ A scene file names only what the scene needs:
     [[objects]]  name, shape (box, sphere, ...) and its size keys, or mesh = "file.ply";
                  position, rotation (degrees about x, then y, then z), scale, color
 
-Unknown keys are errors: a typo must not silently fall back to a default.
+Unknown keys are errors: a typo must not silently fall back to a default. Every number is finite
+and within ±WORLD_LIMIT (limits.py), and a primitive has at most primitives.MAX_TRIANGLES
+triangles.
 """
 
 from __future__ import annotations
@@ -27,7 +29,8 @@ from .. import params as params_module
 from .. import resources
 from ..errors import UserError
 from . import primitives
-from .camera import Camera
+from .camera import Camera, CameraError
+from .limits import WORLD_LIMIT
 from .model import Floor, Light, Scene, SceneObject
 
 MISSING = object()
@@ -133,6 +136,7 @@ def read_params(path: Path, tables: dict[str, Table]) -> dict:
             value = params_module.coerce(spec, table.take(spec.name), f"{table.where} {spec.name}")
             if spec.kind == "texture":
                 value = params_module.anchor_texture(value, path.parent)
+                params_module.texture_path(value, f"{table.where} {spec.name}")
             values[spec.name] = value
     tables[params_module.RENDER].finish()
     tables[params_module.REFLECTION].finish()
@@ -140,16 +144,14 @@ def read_params(path: Path, tables: dict[str, Table]) -> dict:
 
 
 def read_camera(table: Table) -> Camera:
-    camera = Camera(
-        position=table.vector("position", 3),
-        target=table.vector("target", 3),
-        up=table.vector("up", 3, (0.0, 1.0, 0.0)),
-        fov_y=table.number("fov_y", 50.0, low=0.0, high=180.0, low_open=True, high_open=True),
-        near=table.number("near", 0.1, low=0.0, low_open=True),
-        far=table.number("far", 100.0, low=0.0, low_open=True),
-    )
+    values = {"position": table.vector("position", 3), "target": table.vector("target", 3),
+              "up": table.vector("up", 3, (0.0, 1.0, 0.0)), "fov_y": table.number("fov_y", 50.0),
+              "near": table.number("near", 0.1), "far": table.number("far", 100.0)}
     table.finish()
-    return camera
+    try:
+        return Camera(**values)
+    except CameraError as error:
+        raise UserError(f"{table.where}: {error.problem}") from None
 
 
 def _unit(table: Table, key: str) -> tuple[float, float, float]:
@@ -170,14 +172,20 @@ def _read_object(table: Table, base_dir: Path) -> SceneObject:
         if shape not in primitives.SHAPES:
             raise UserError(f"{table.where} shape: unknown shape {shape!r} "
                             f"(known: {', '.join(primitives.SHAPES)})")
+        spec = primitives.SHAPES[shape]
         args = {}
-        for key, default in primitives.SHAPES[shape][1].items():
+        for key, default in spec.defaults.items():
             if isinstance(default, tuple):
                 args[key] = table.vector(key, len(default), default, low=0.0, low_open=True)
             elif isinstance(default, int):
-                args[key] = table.integer(key, default, low=1)
+                args[key] = table.integer(key, default, low=spec.minimums[key], high=primitives.MAX_TRIANGLES)
             else:
                 args[key] = table.number(key, default, low=0.0, low_open=True)
+        triangles = spec.triangles(**args)
+        if triangles > primitives.MAX_TRIANGLES:
+            asked = ", ".join(f"{key} = {value}" for key, value in args.items() if isinstance(value, int))
+            raise UserError(f"{table.where}: {asked} makes {triangles:.3g} triangles; a primitive may have at "
+                            f"most {primitives.MAX_TRIANGLES:,} (use a mesh file for more)")
         mesh = primitives.build(shape, args)
     else:
         mesh = _load_mesh_file(table, base_dir)
@@ -191,7 +199,12 @@ def _read_object(table: Table, base_dir: Path) -> SceneObject:
     transform = trimesh.transformations.euler_matrix(*rotation, axes="sxyz")
     transform[:3, :3] *= np.asarray(scale)  # scale first, then rotate, then move
     transform[:3, 3] = position
-    return SceneObject(name=name, mesh=mesh.apply_transform(transform), color=color)
+    mesh = mesh.apply_transform(transform)
+    reach = float(np.abs(mesh.vertices).max())
+    if not reach <= WORLD_LIMIT:
+        raise UserError(f"{table.where}: scaled and placed, it reaches {reach:.3g} units from the origin; "
+                        f"the world is ±{WORLD_LIMIT:g}")
+    return SceneObject(name=name, mesh=mesh, color=color)
 
 
 def _load_mesh_file(table: Table, base_dir: Path) -> trimesh.Trimesh:
@@ -245,10 +258,10 @@ class Table:
                low_open=False, high_open=False) -> float:
         return self._check_number(self.take(key, default), key, low, high, low_open, high_open)
 
-    def integer(self, key: str, default=MISSING, *, low: int) -> int:
+    def integer(self, key: str, default=MISSING, *, low: int, high: int) -> int:
         value = self.take(key, default)
-        if isinstance(value, bool) or not isinstance(value, int) or value < low:
-            raise UserError(f"{self.where} {key}: expected an integer >= {low}, got {value!r}")
+        if isinstance(value, bool) or not isinstance(value, int) or not low <= value <= high:
+            raise UserError(f"{self.where} {key}: expected an integer in {low} .. {high}, got {value!r}")
         return value
 
     def vector(self, key: str, size: int, default=MISSING, *, low=-math.inf, high=math.inf,
@@ -262,11 +275,11 @@ class Table:
         return tuple(self._check_number(v, key, low, high, low_open, False) for v in value)
 
     def _check_number(self, value, key, low, high, low_open, high_open) -> float:
+        low, high = max(low, -WORLD_LIMIT), min(high, WORLD_LIMIT)
         ok = (not isinstance(value, bool) and isinstance(value, (int, float)) and math.isfinite(value)
               and (low < value if low_open else low <= value)
               and (value < high if high_open else value <= high))
         if not ok:
             bounds = f"{'(' if low_open else '['}{low:g}, {high:g}{')' if high_open else ']'}"
-            expected = "a finite number" if bounds == "[-inf, inf]" else f"a number in {bounds}"
-            raise UserError(f"{self.where} {key}: expected {expected}, got {value!r}")
+            raise UserError(f"{self.where} {key}: expected a number in {bounds}, got {value!r}")
         return float(value)

@@ -23,11 +23,11 @@ from ..output import write_outputs, write_png
 from ..passes.targets import remade
 from ..scene import scene_name
 from ..timing import timer_for
+from .display import Display
 from .imgui_renderer import ImguiRenderer
 from .panel import draw_panel
 from .state import ViewerState
 from .timings import TimingHistory
-from .views import Views
 
 FLY_KEYS = {imgui.Key.w: (1, 0, 0), imgui.Key.s: (-1, 0, 0), imgui.Key.d: (0, 1, 0),
             imgui.Key.a: (0, -1, 0), imgui.Key.e: (0, 0, 1), imgui.Key.q: (0, 0, -1)}
@@ -52,7 +52,7 @@ class Viewer:
         self.ctx = ctx
         self.state = state
         self.renderer = Renderer(ctx, state.scene)
-        self.views = Views(ctx)
+        self.display = Display(ctx)
         self.ui = ImguiRenderer(ctx)
         self.history = TimingHistory(timer_for(ctx))
         self.canvas: Canvas | None = None
@@ -111,7 +111,7 @@ class Viewer:
         self._handle_input()
         draw_panel(self)
         self.canvas = remade(self.canvas, size, lambda size: Canvas(self.ctx, size))
-        self.views.draw(self.renderer, self.state, self.canvas.framebuffer, self.history.timer)
+        self.display.draw(self.renderer, self.state, self.canvas.framebuffer, self.history.timer)
         imgui.render()
         self.ui.render(imgui.get_draw_data(), self.canvas.framebuffer)
         self.history.take(None if self._last_frame is None else (now - self._last_frame) * 1000.0)

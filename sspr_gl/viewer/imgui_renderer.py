@@ -17,7 +17,9 @@ import numpy as np
 from imgui_bundle import imgui
 
 from ..gl import shaders
+from ..gl.bindings import TextureUnit
 from ..gl.context import upload_matrix
+from ..gl.uniforms import set_uniforms
 
 INDEX_TYPE_SIZES = (2, 4)
 
@@ -56,7 +58,7 @@ class ImguiRenderer:
         ctx.enable_only(moderngl.BLEND)
         ctx.blend_equation = moderngl.FUNC_ADD
         ctx.blend_func = (moderngl.SRC_ALPHA, moderngl.ONE_MINUS_SRC_ALPHA, moderngl.ONE, moderngl.ONE_MINUS_SRC_ALPHA)
-        self.program["projection"].write(upload_matrix(ortho(left, top, display_w, display_h)))
+        set_uniforms(self.program, {"projection": upload_matrix(ortho(left, top, display_w, display_h))})
         for draw_list in draw_data.cmd_lists:
             self._upload(self.vertices, draw_list.vtx_buffer.data_address(),
                          draw_list.vtx_buffer.size() * imgui.VERTEX_SIZE)
@@ -70,7 +72,7 @@ class ImguiRenderer:
                     continue
                 # imgui's clip rectangles count from the top; GL's scissor from the bottom.
                 framebuffer.scissor = (int(x0), int(height - y1), int(x1 - x0), int(y1 - y0))
-                self.textures[command.tex_ref.get_tex_id()].use(0)
+                self.textures[command.tex_ref.get_tex_id()].use(TextureUnit.UI)
                 self.vertex_array.render(moderngl.TRIANGLES, vertices=command.elem_count,
                                          first=command.idx_offset)
         framebuffer.scissor = None

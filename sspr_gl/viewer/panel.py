@@ -16,7 +16,7 @@ from .. import params as params_module
 from .. import resources
 from ..errors import UserError
 from ..params import SPECS, Spec
-from .state import VIEWS
+from .state import DISPLAY_MODES
 
 PANEL_WIDTH = 340  # the panel is docked to the left edge, full height
 PLOT_HEIGHT = 190
@@ -32,7 +32,7 @@ def draw_panel(viewer):
     imgui.begin("SSPR viewer", flags=imgui.WindowFlags_.no_move | imgui.WindowFlags_.no_resize)
     imgui.push_item_width(PANEL_WIDTH * 0.5)
     _scene_section(viewer)
-    _view_section(viewer)
+    _display_section(viewer)
     _timings_section(viewer)
     for group in params_module.GROUPS:
         if imgui.collapsing_header(GROUP_TITLES[group], imgui.TreeNodeFlags_.default_open):
@@ -113,12 +113,12 @@ def _scene_section(viewer):
                f"plane y = {viewer.plane_y:.3f}")
 
 
-def _view_section(viewer):
+def _display_section(viewer):
     state = viewer.state
-    views = state.views()
-    changed, index = imgui.combo("view", views.index(state.shown_view), [VIEWS[view] for view in views])
+    modes = state.modes()
+    changed, index = imgui.combo("show", modes.index(state.shown_mode), [DISPLAY_MODES[mode] for mode in modes])
     if changed:
-        state.set_view(views[index])
+        state.set_mode(modes[index])
     imgui.same_line()
     _, viewer.fly = imgui.checkbox("fly (F)", viewer.fly)
     imgui.set_item_tooltip("Orbit: left drag turns about the target, right or middle drag pans, the wheel "

@@ -1,4 +1,5 @@
-"""What the viewer shows, without a window: the scene, the parameters, the camera and the view.
+"""What the viewer shows, without a window: the scene, the parameters, the camera and the
+display mode.
 
 Every parameter edit goes through `ViewerState.set`, the one path the panel's controls, the
 `--set` flags of automated runs and the tests take; it checks the value against params.SPECS as
@@ -16,7 +17,7 @@ from ..preset import load_preset, write_preset
 from ..scene import Scene, load_scene
 from .camera_rig import CameraRig
 
-VIEWS = {
+DISPLAY_MODES = {
     "final": "Final image",
     "reflection": "Reflection only",
     "hash": "Decoded hash (SSPR)",
@@ -24,7 +25,7 @@ VIEWS = {
     "error": "Error vs planar",
     "split": "Split: method | planar",
 }
-NEEDS_REFERENCE = ("reference", "error", "split")  # the views that render the planar reference too
+NEEDS_REFERENCE = ("reference", "error", "split")  # the modes that render the planar reference too
 
 
 @dataclasses.dataclass
@@ -32,7 +33,7 @@ class ViewerState:
     scene: Scene
     params: Params
     rig: CameraRig
-    view: str = "final"
+    display_mode: str = "final"
 
     @classmethod
     def of(cls, scene: Scene) -> ViewerState:
@@ -56,19 +57,19 @@ class ViewerState:
         parsed = params_module.parse_assignments([assignment], self.params, cwd)
         self.set(name, getattr(parsed, name))
 
-    def views(self) -> list[str]:
-        """The views this method has: the decoded hash exists only for SSPR."""
-        return [view for view in VIEWS if view != "hash" or self.params.method == "sspr"]
+    def modes(self) -> list[str]:
+        """The display modes this method has: the decoded hash exists only for SSPR."""
+        return [mode for mode in DISPLAY_MODES if mode != "hash" or self.params.method == "sspr"]
 
-    def set_view(self, view: str) -> None:
-        if view not in VIEWS:
-            raise ValueError(f"unknown view {view!r}")
-        self.view = view
+    def set_mode(self, mode: str) -> None:
+        if mode not in DISPLAY_MODES:
+            raise ValueError(f"unknown display mode {mode!r}")
+        self.display_mode = mode
 
     @property
-    def shown_view(self) -> str:
-        """The view drawn: the chosen one, or the final image where this method lacks it."""
-        return self.view if self.view in self.views() else "final"
+    def shown_mode(self) -> str:
+        """The mode drawn: the chosen one, or the final image where this method lacks it."""
+        return self.display_mode if self.display_mode in self.modes() else "final"
 
     def reset(self) -> None:
         """Back to the scene file's parameters and camera."""

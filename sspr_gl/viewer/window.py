@@ -11,17 +11,18 @@ from __future__ import annotations
 import ctypes
 from pathlib import Path
 
-from imgui_bundle import imgui, implot  # before glfw: it points pyglfw at imgui_bundle's own libglfw
-
-import glfw  # noqa: I001
+import glfw
 import moderngl
+from imgui_bundle import imgui, implot  # before glfw: it points pyglfw at imgui_bundle's own libglfw
 
 from ..errors import UserError
 from ..gl import shaders
+from ..gl.bindings import TextureUnit
 from ..gl.context import GL_VERSION
+from ..gl.uniforms import set_uniforms
 from .app import Viewer
+from .display import SHOW
 from .state import ViewerState
-from .views import SHOW
 
 
 def run(state: ViewerState, size: tuple[int, int], frames: int | None = None,
@@ -39,7 +40,7 @@ def run(state: ViewerState, size: tuple[int, int], frames: int | None = None,
     imgui.backends.glfw_init_for_opengl(ctypes.cast(window, ctypes.c_void_p).value, True)
     viewer = Viewer(ctx, state)
     present = shaders.program(ctx, "viewer_quad.vert", "viewer_show.frag")
-    present["show"].value = SHOW["image"]
+    set_uniforms(present, {"show": SHOW["image"]})
     present_triangle = ctx.vertex_array(present, [])
     try:
         drawn = 0
@@ -55,7 +56,7 @@ def run(state: ViewerState, size: tuple[int, int], frames: int | None = None,
             # moderngl's screen keeps the size it was made at, so the viewport is set here.
             ctx.screen.use()
             ctx.viewport = (0, 0, width, height)
-            canvas.use(0)
+            canvas.use(TextureUnit.SHOWN)
             present_triangle.render(moderngl.TRIANGLES, vertices=3)
             glfw.swap_buffers(window)
             drawn += 1

@@ -14,6 +14,7 @@ TEXTURE_UPDATE and BUFFER_UPDATE barrier SSPR issues at the end of each frame.
 
 import ctypes
 
+from ...gl.bindings import StorageBinding
 from ...gl.raw import gl_function
 from .targets import EMPTY_HASH, SSPRTargets
 
@@ -36,7 +37,8 @@ def _clear_texture(texture, data_format: int, data_type: int, value) -> None:
 class ClearPass:
     def run(self, targets: SSPRTargets):
         if targets.layout.storage == "ssbo":
-            targets.projection.bind_to_storage_buffer(0)  # glClearBufferData clears the bound buffer
+            # glClearBufferData clears the buffer bound to the target.
+            targets.projection.bind_to_storage_buffer(StorageBinding.PROJECTION)
             gl_function("glClearBufferData", ctypes.c_uint, ctypes.c_uint, ctypes.c_uint, ctypes.c_uint,
                         ctypes.c_void_p)(GL_SHADER_STORAGE_BUFFER, GL_R32UI, GL_RED_INTEGER, GL_UNSIGNED_INT,
                                          ctypes.byref(EMPTY))

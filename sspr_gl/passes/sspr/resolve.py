@@ -8,9 +8,12 @@ Writes: targets.reflection, premultiplied RGBA: the winning source's colour time
 
 import moderngl
 
+from ...gl.bindings import ImageUnit, TextureUnit
+from ...gl.uniforms import set_uniforms
 from ...params import Params
-from ..compute import ShaderVariants, dispatch, set_uniforms
+from ..compute import ShaderVariants, dispatch
 from ..targets import FrameTargets
+from .project import FADE_UNIFORMS
 from .targets import SSPRTargets
 
 
@@ -21,8 +24,9 @@ class ResolvePass:
     def run(self, frame: FrameTargets, targets: SSPRTargets, params: Params):
         shader = self.shaders(targets.layout.defines())
         set_uniforms(shader, {"rt_size": targets.size, "fade_vertical": params.fade_vertical,
-                              "fade_horizontal": params.fade_horizontal})
-        frame.color.use(0)
+                              "fade_horizontal": params.fade_horizontal},
+                     optional=FADE_UNIFORMS if targets.layout.encoding == "seed" else frozenset())
+        frame.color.use(TextureUnit.SCENE_COLOR)
         targets.bind_projection()
-        targets.reflection.bind_to_image(1, read=False, write=True)
+        targets.reflection.bind_to_image(ImageUnit.OUTPUT, read=False, write=True)
         dispatch(shader, targets.size)

@@ -9,6 +9,7 @@ import moderngl
 import numpy as np
 
 from ...errors import UserError
+from ...gl.bindings import ImageUnit, StorageBinding
 from ..targets import reflection_texture, scaled_size
 
 EMPTY_HASH = 0xFFFFFFFF
@@ -82,11 +83,11 @@ class SSPRTargets:
         return self.layout.size
 
     def bind_projection(self):
-        """To binding 0, where glsl/sspr_projection.glsl looks for it."""
+        """Where glsl/sspr_projection.glsl looks for it."""
         if self.layout.storage == "ssbo":
-            self.projection.bind_to_storage_buffer(0)
+            self.projection.bind_to_storage_buffer(StorageBinding.PROJECTION)
         else:
-            self.projection.bind_to_image(0, read=True, write=True)
+            self.projection.bind_to_image(ImageUnit.PROJECTION, read=True, write=True)
 
     def read_projection(self) -> np.ndarray:
         """uint32 (layers, h, w), row 0 at the bottom."""

@@ -10,21 +10,22 @@ the README links, from the same cases.
 
 from __future__ import annotations
 
-import datetime
-import json
 import math
 from dataclasses import dataclass, field
+from pathlib import Path
 
 import numpy as np
-from tqdm import tqdm
 
-from . import metrics
-from .errors import UserError
-from .frame import Renderer
-from .output import table_number
-from .params import ENCODINGS, Params
-from .scene import Camera
-from .scene.loader import load_scene_text
+from ..errors import UserError
+from ..frame import Renderer
+from ..gl.context import renderer_info
+from ..params import ENCODINGS, Params
+from ..scene import Camera
+from ..scene.loader import load_scene_text
+from . import metrics, report
+from .report import markdown_table, table_number
+
+OUTPUTS = (report.REPORT, report.RECORD)
 
 BOX_AND_WALL = """
 background = [0.05, 0.05, 0.07]
@@ -111,7 +112,8 @@ CASES = [
          why="the mirror images lie under what casts them"),
     Case("straight up", box_and_wall(), Camera(position=(0.0, 0.5, 2.0), target=(0.0, 6.0, 2.0), up=(0.0, 0.0, -1.0)),
          why="no floor in view: every mirror image is behind the camera"),
-    Case("1e-3 above the plane", box_and_wall(), Camera(position=(0.0, 1.0e-3, 4.0), target=(0.0, 0.3, 0.0), near=1.0e-4),
+    Case("1e-3 above the plane", box_and_wall(),
+         Camera(position=(0.0, 1.0e-3, 4.0), target=(0.0, 0.3, 0.0), near=1.0e-4),
          why="mirror images squeezed into a few rows"),
     Case("on the plane", box_and_wall(), Camera(position=(0.0, 0.0, 4.0), target=(0.0, 0.3, 0.0)), empty=True,
          why="the mirror is seen edge-on: nothing to reflect"),
@@ -121,7 +123,8 @@ CASES = [
          Camera(position=(0.0, 0.3, 6.0), target=(0.0, 0.3 - 6.0 * math.tan(math.radians(1.0)), 0.0)),
          why="the floor fills a thin band at the horizon"),
     Case("far geometry, near 0.01", FAR_TOWER, why="10^4 units away: needs the reversed-Z float depth"),
-    Case("world far from the origin", box_and_wall(y=FAR), Camera(position=(0.0, FAR + 1.6, 4.0), target=(0.0, FAR + 0.3, 0.0)),
+    Case("world far from the origin", box_and_wall(y=FAR),
+         Camera(position=(0.0, FAR + 1.6, 4.0), target=(0.0, FAR + 0.3, 0.0)),
          why="plane at y = 10^5: needs the camera-relative mirror math"),
     Case("objects crossing the plane", box_and_wall(box_y=0.1),
          why="the box's lower part is under the plane and must not be reflected"),
@@ -158,42 +161,43 @@ def renderer_for(ctx, case: Case) -> Renderer:
     return Renderer(ctx, load_scene_text(case.scene, f"<hard case: {case.name}>"))
 
 
-def run(ctx) -> list[dict]:
-    results = []
-    for case in tqdm(CASES, desc="sspr hardcases", unit="case", leave=False, disable=None):
-        renderer = renderer_for(ctx, case)
-        results.extend(run_case(renderer, case, encoding) for encoding in ENCODINGS)
-    return results
+def run(ctx, command: str, interruption: report.Interruption) -> dict:
+    """Every case in both encodings; after Ctrl-C, the cases done so far, marked partial."""
+    data = report.run_data("SSPR hard cases", renderer_info(ctx), "none: these are measured for accuracy only",
+                           command)
+    data["results"] = []
+    with report.progress(len(CASES), "sspr hardcases") as bar:
+        for case in CASES:
+            if interruption.requested:
+                data["partial"] = f"interrupted after {bar.n} of {len(CASES)} cases"
+                break
+            renderer = renderer_for(ctx, case)
+            data["results"].extend(run_case(renderer, case, encoding) for encoding in ENCODINGS)
+            bar.update()
+    return data
 
 
-def report_markdown(results: list[dict], renderer: dict, command: str) -> str:
+def report_markdown(data: dict) -> str:
     why = {case.name: case.why for case in CASES}
-    lines = [
-        "# SSPR hard cases",
-        "",
-        f"Made by `{command}` on {datetime.date.today()}, {renderer['GL_RENDERER']}. Each case is rendered in "
-        "both encodings and measured against the planar reference (see the README's metrics): "
-        "coverage and holes are fractions of the *available* floor pixels (those a screen-space "
-        "method can get right), RMSE is over the available pixels of the final image, FLIP over "
-        "the whole image. Cases that must reflect nothing show the number of reflected texels.",
-        "",
-        "| case | encoding | coverage | holes | RMSE available | FLIP | reflected texels | why it is hard |",
-        "|---|---|---|---|---|---|---|---|",
-    ]
-    for result in results:
+    lines = report.header_lines(data, [
+        "Each case is rendered in both encodings and measured against the planar reference "
+        "(docs/reference.md, metrics): coverage and holes are fractions of the *available* floor "
+        "pixels (those a screen-space method can get right), RMSE is over the available pixels of the "
+        "final image, FLIP over the whole image. Cases that must reflect nothing show the number of "
+        "reflected texels."])
+    rows = []
+    for result in data["results"]:
         if "refused" in result:
-            lines.append(f"| {result['case']} | {result['encoding']} | refused: {result['refused']} "
-                         f"| | | | | {why[result['case']]} |")
-            continue
-        lines.append(f"| {result['case']} | {result['encoding']} | {table_number(result['coverage'])} | "
-                     f"{table_number(result['holes'])} | {table_number(result['rmse_available'], 4)} | "
-                     f"{table_number(result['flip'], 4)} | {result['reflected_texels']} | {why[result['case']]} |")
-    return "\n".join(lines) + "\n"
+            rows.append([result["case"], result["encoding"], f"refused: {result['refused']}", "", "", "", "",
+                         why[result["case"]]])
+        else:
+            rows.append([result["case"], result["encoding"], table_number(result["coverage"]),
+                         table_number(result["holes"]), table_number(result["rmse_available"], 4),
+                         table_number(result["flip"], 4), result["reflected_texels"], why[result["case"]]])
+    lines += markdown_table(["case", "encoding", "coverage", "holes", "RMSE available", "FLIP", "reflected texels",
+                             "why it is hard"], rows)
+    return "\n".join(lines)
 
 
-def outputs(results: list[dict], renderer: dict, command: str) -> dict:
-    record = {"command": command, "renderer": renderer, "results": results}
-    return {
-        "report.md": lambda path: path.write_text(report_markdown(results, renderer, command)),
-        "results.json": lambda path: path.write_text(json.dumps(record, indent=2) + "\n"),
-    }
+def write(directory: Path, data: dict) -> None:
+    report.write_report(directory, data, report_markdown(data), figures={}, owned=OUTPUTS)

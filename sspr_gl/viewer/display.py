@@ -1,13 +1,13 @@
-"""The viewer's views: one frame drawn by the Renderer, then the chosen texture shown in a
-framebuffer (the window's, or an offscreen one) through a full-screen triangle.
+"""The viewer's display modes: one frame drawn by the Renderer, then the chosen texture shown in
+a framebuffer (the window's, or an offscreen one) through a full-screen triangle.
 
 Reads: the Renderer's FrameTargets (final image), the method's reflection, the SSPR projection
-       buffer (decoded by glsl/viewer_hash.frag), and for the reference views the planar final.
+       buffer (decoded by glsl/viewer_hash.frag), and for the reference modes the planar final.
 Writes: the whole of the given framebuffer.
 
-Views (state.VIEWS): the final image; the reflection alone (unpremultiplied); the decoded hash;
-and, drawn only while one of them is on, the planar reference, the error heat map against it
-(per pixel on the GPU: metrics.py's FLIP is far too slow per frame) and the split screen.
+Modes (state.DISPLAY_MODES): the final image; the reflection alone (unpremultiplied); the decoded
+hash; and, drawn only while one of them is on, the planar reference, the error heat map against
+it (per pixel on the GPU: tools/metrics.py's FLIP is far too slow per frame) and the split screen.
 """
 
 from __future__ import annotations
@@ -16,6 +16,8 @@ import moderngl
 
 from ..frame import Renderer
 from ..gl import shaders
+from ..gl.bindings import TextureUnit
+from ..gl.uniforms import set_uniforms
 from ..passes.sspr import SSPRTargets
 from ..passes.targets import remade
 from ..timing import NoTimer
@@ -31,21 +33,21 @@ def sspr_targets(renderer: Renderer) -> SSPRTargets:
     return renderer.method("sspr").targets
 
 
-class Views:
+class Display:
     def __init__(self, ctx: moderngl.Context):
         self.ctx = ctx
         self.show_program = shaders.program(ctx, "viewer_quad.vert", "viewer_show.frag")
-        self.show_program["error_full_scale"].value = ERROR_FULL_SCALE
+        set_uniforms(self.show_program, {"error_full_scale": ERROR_FULL_SCALE})
         self.show_triangle = ctx.vertex_array(self.show_program, [])
         self.hash_triangles = {}  # per encoding and storage, each made on first use
         self.reference: moderngl.Texture | None = None  # the planar final image, made on first use
 
     def draw(self, renderer: Renderer, state: ViewerState, framebuffer: moderngl.Framebuffer, timer):
-        """Render the frame at the framebuffer's size and show the state's view in it."""
+        """Render the frame at the framebuffer's size and show the state's display mode in it."""
         size = framebuffer.size
-        view = state.shown_view
-        renderer.keep_only_methods({state.params.method, *(["planar"] if view in NEEDS_REFERENCE else [])})
-        if view in NEEDS_REFERENCE:
+        mode = state.shown_mode
+        renderer.keep_only_methods({state.params.method, *(["planar"] if mode in NEEDS_REFERENCE else [])})
+        if mode in NEEDS_REFERENCE:
             renderer.draw(size, state.params.replace(method="planar"), state.camera, timer=NoTimer())
             self.reference = remade(self.reference, size, lambda size: self.ctx.texture(size, 4))
             self.ctx.copy_framebuffer(self.reference, renderer.targets.framebuffer)
@@ -54,7 +56,7 @@ class Views:
 
         framebuffer.use()
         self.ctx.disable(moderngl.DEPTH_TEST | moderngl.BLEND)
-        if view == "hash":
+        if mode == "hash":
             self._draw_hash(sspr_targets(renderer), size)
             return
         image, other, show = {
@@ -63,12 +65,11 @@ class Views:
             "reference": (self.reference, None, "image"),
             "error": (final, self.reference, "error"),
             "split": (final, self.reference, "split"),
-        }[view]
-        image.use(0)
+        }[mode]
+        image.use(TextureUnit.SHOWN)
         if other is not None:
-            other.use(1)
-        self.show_program["show"].value = SHOW[show]
-        self.show_program["viewport_size"].value = size
+            other.use(TextureUnit.SHOWN_OTHER)
+        set_uniforms(self.show_program, {"show": SHOW[show], "viewport_size": size})
         self.show_triangle.render(moderngl.TRIANGLES, vertices=3)
 
     def _draw_hash(self, targets: SSPRTargets, size: tuple[int, int]):
@@ -77,8 +78,7 @@ class Views:
             program = shaders.program(self.ctx, "viewer_quad.vert", "viewer_hash.frag", layout.defines())
             self.hash_triangles[layout.variant] = self.ctx.vertex_array(program, [])
         triangle = self.hash_triangles[layout.variant]
-        triangle.program["viewport_size"].value = size
-        triangle.program["rt_size"].value = layout.size
+        set_uniforms(triangle.program, {"viewport_size": size, "rt_size": layout.size})
         targets.bind_projection()
         # The SSPR passes wrote it with image or buffer atomics; this reads it with loads.
         self.ctx.memory_barrier(moderngl.SHADER_IMAGE_ACCESS_BARRIER_BIT | moderngl.SHADER_STORAGE_BARRIER_BIT)

@@ -47,9 +47,7 @@ from the trials finished so far.
 from __future__ import annotations
 
 import dataclasses
-import datetime
 import itertools
-import json
 import math
 import statistics
 from dataclasses import dataclass
@@ -58,20 +56,20 @@ from pathlib import Path
 import numpy as np
 import optuna
 from matplotlib.figure import Figure
-from matplotlib.ticker import NullFormatter
-from tqdm import tqdm
 
-from . import metrics
-from .bench import time_frames
-from .errors import UserError
-from .frame import Frame, Renderer
-from .gl.context import renderer_info
-from .output import table_number
-from .params import SPECS, Params, Spec
-from .preset import preset_toml
-from .scene import Camera, Scene, scene_name
-from .scene.loader import Table, read_camera, read_toml
-from .timing import timer_for
+from ..errors import Interrupted, UserError
+from ..frame import Frame, Renderer
+from ..gl.context import renderer_info
+from ..params import SPECS, Params, Spec
+from ..preset import preset_toml
+from ..scene import Camera, Scene, scene_name
+from ..scene.loader import Table, read_camera, read_toml
+from ..timing import time_frames, timer_for
+from . import metrics, report
+from .report import markdown_table, table_number
+
+TRIALS = "trials.json"
+OUTPUTS = ("best.toml", report.REPORT, "tuning.png", TRIALS)
 
 # What the engines' users tune by eye: SSPRRender's RTScale, fades, LR stretch and FollowOffset,
 # and SSPR_Bump's noise and SSPR intensity; and this project's choices of how Project works.
@@ -161,7 +159,7 @@ def read_camera_file(path: Path, scene: Scene) -> list[Camera]:
 
 
 @dataclass
-class View:
+class TuningCamera:
     """One tuning camera and what every trial is measured against there."""
     camera: Camera
     truth: Frame           # the planar reference, with its buffers
@@ -183,10 +181,10 @@ class Objective:
         self.views = []
         for index, camera in enumerate(cameras):
             truth = renderer.render(size, truth_params, camera, dump=True)
-            floor = metrics.floor_mask(truth.buffers["depth"], truth.view.view_proj, renderer.scene.floor)
+            floor = metrics.floor_mask(truth.buffers["depth"], truth.view.clip_from_world, renderer.scene.floor)
             if not floor.any():
                 raise UserError(f"camera {index} (position {camera.position}) sees no floor")
-            self.views.append(View(camera, truth, floor))
+            self.views.append(TuningCamera(camera, truth, floor))
         self.costs: dict[tuple, list[float]] = {}  # choice values -> reflection ms per camera
         self.scene_pass_ms: float | None = None
         self.budget_ms: float | None = None
@@ -198,7 +196,7 @@ class Objective:
     def choices_of(self, params: Params) -> tuple:
         return tuple(getattr(params, spec.name) for spec in self.choice_specs)
 
-    def measure_costs(self, progress) -> None:
+    def measure_costs(self, progress, interruption: report.Interruption) -> None:
         """The reflection's time per frame, per camera, for every combination of the searched
         choices (the median of its rounds); and the scene pass's (the median of all) for a
         relative budget."""
@@ -207,10 +205,13 @@ class Objective:
         scene_ms = []
         for _ in range(COST_ROUNDS):
             for values in combinations:
-                params = self.start.replace(**dict(zip((spec.name for spec in self.choice_specs), values)))
-                for index, view in enumerate(self.views):
+                if interruption.requested:
+                    raise Interrupted("before the search began: nothing written")
+                params = self.start.replace(**dict(zip((spec.name for spec in self.choice_specs), values,
+                                                       strict=True)))
+                for index, camera in enumerate(self.views):
                     times = time_frames(self.renderer, self.size, params, COST_WARMUP_FRAMES, COST_TIMED_FRAMES,
-                                        view.camera)
+                                        camera.camera)
                     rounds[values][index].append(times["reflection_ms"])
                     scene_ms.append(times["passes_ms"]["scene"])
                 progress.update()
@@ -228,7 +229,7 @@ class Objective:
         feasible = [values for values, per_camera in self.costs.items()
                     if statistics.fmean(per_camera) <= self.budget_ms]
         values = max(feasible, key=lambda values: statistics.fmean(self.costs[values]))
-        return params.replace(**dict(zip((spec.name for spec in self.choice_specs), values)))
+        return params.replace(**dict(zip((spec.name for spec in self.choice_specs), values, strict=True)))
 
     def errors(self, params: Params) -> list[float]:
         """RMSE of the final image against the truth over the floor, per camera."""
@@ -276,16 +277,18 @@ def _search_range(spec: Spec, values) -> tuple:
     return (int(low), int(high)) if spec.kind == "int" else (low, high)
 
 
-def run(ctx, scene: Scene, start: Params, cameras: list[Camera], plan: Plan) -> dict:
-    """Measure the costs, search, and gather what the outputs show."""
+def run(ctx, scene: Scene, start: Params, cameras: list[Camera], plan: Plan, command: str,
+        interruption: report.Interruption) -> dict:
+    """Measure the costs, search, and gather what the outputs show. After Ctrl-C the search
+    stops once the trial under way is done, and the data says so ("partial")."""
     # The progress bar says what each trial did; optuna's warnings are only of failed trials, and a
-    # trial fails only when Ctrl-C stops it (any other error ends the run).
+    # trial fails only when a second Ctrl-C stops it (any other error ends the run).
     optuna.logging.set_verbosity(optuna.logging.ERROR)
     renderer = Renderer(ctx, scene)
     objective = Objective(renderer, plan.size, start, cameras, plan.search)
     combinations = math.prod(len(spec.choices) for spec in objective.choice_specs)
-    with tqdm(total=combinations * COST_ROUNDS, desc="sspr tune: costs", unit="setting", leave=False, disable=None) as progress:
-        objective.measure_costs(progress)
+    with report.progress(combinations * COST_ROUNDS, "sspr tune: costs") as bar:
+        objective.measure_costs(bar, interruption)
     budget_ms = objective.budget_ms = (plan.budget_ms if plan.budget_fraction is None
                                        else plan.budget_fraction * objective.scene_pass_ms)
     cheapest = min(statistics.fmean(per_camera) for per_camera in objective.costs.values())
@@ -296,40 +299,39 @@ def run(ctx, scene: Scene, start: Params, cameras: list[Camera], plan: Plan) -> 
     study = optuna.create_study(direction="minimize", sampler=optuna.samplers.TPESampler(seed=plan.seed))
     for params in dict.fromkeys(_searched(objective.within_budget(p), plan.search) for p in (start, default)):
         study.enqueue_trial(dict(params))
-    interrupted = False
-    with tqdm(total=plan.trials, desc="sspr tune", unit="trial", leave=False, disable=None) as progress:
-        def show(study, trial):
-            progress.update()
+    with report.progress(plan.trials, "sspr tune") as bar:
+        def after_trial(study, trial):
+            bar.update()
             if _feasible(trial, budget_ms) and trial.state == optuna.trial.TrialState.COMPLETE:
-                progress.set_postfix_str(f"best error {study.best_value:.5f}")
-        try:
-            study.optimize(objective, n_trials=plan.trials, callbacks=[show])
-        except KeyboardInterrupt:
-            interrupted = True
+                bar.set_postfix_str(f"best error {study.best_value:.5f}")
+            if interruption.requested:
+                study.stop()
+        study.optimize(objective, n_trials=plan.trials, callbacks=[after_trial])
     trials = [t for t in study.trials if t.state == optuna.trial.TrialState.COMPLETE]
     feasible = [t for t in trials if _feasible(t, budget_ms)]
     if not feasible:  # the first trials are within the budget, so only Ctrl-C leaves none
-        raise UserError("interrupted before the first trial finished: nothing written")
+        raise Interrupted("before the first trial finished: nothing written")
     best_trial = min(feasible, key=lambda t: (t.value, t.number))
     best = start.replace(**best_trial.params)
 
+    data = report.run_data("sspr tune", renderer_info(ctx), timer_for(ctx).clock, command)
+    if len(trials) < plan.trials:
+        data["partial"] = f"interrupted after {len(trials)} of {plan.trials} trials"
     return {
-        "date": datetime.datetime.now(datetime.UTC).isoformat(timespec="seconds"),
+        **data,
         "scene": scene_name(scene.path),
         "size": list(plan.size),
         "seed": plan.seed,
-        "device": renderer_info(ctx),
-        "clock": timer_for(ctx).clock,
         "search": [spec.name for spec in plan.search],
         "cameras": [dataclasses.asdict(camera) for camera in cameras],
         "scene_pass_ms": objective.scene_pass_ms,
         "budget_ms": budget_ms,
         "budget_fraction": plan.budget_fraction,
-        "costs": [{"choices": dict(zip((s.name for s in objective.choice_specs), values)), "reflection_ms": ms}
+        "costs": [{"choices": dict(zip((s.name for s in objective.choice_specs), values, strict=True)),
+                   "reflection_ms": ms}
                   for values, ms in objective.costs.items()],
         "trials": [{"number": t.number, "params": t.params, "error": t.value, "errors": t.user_attrs["errors"],
                     "cost_ms": t.user_attrs["cost_ms"], "feasible": _feasible(t, budget_ms)} for t in trials],
-        "interrupted": interrupted,
         "best_trial": best_trial.number,
         "settings": {name: _setting(objective, params, budget_ms)
                      for name, params in (("best", best), ("start", start), ("default", default))},
@@ -364,58 +366,47 @@ def pareto_front(points: list[tuple[float, float]]) -> list[int]:
     return front
 
 
-def report_markdown(data: dict, command: str) -> str:
+SETTINGS = ("best", "start", "default")
+
+
+def report_markdown(data: dict) -> str:
     settings = data["settings"]
     budget = "none" if data["budget_ms"] is None else f"{data['budget_ms']:.3f} ms per frame" + (
         f" ({data['budget_fraction']:g} x the scene pass's {data['scene_pass_ms']:.3f} ms)"
         if data["budget_fraction"] is not None else "")
-    lines = [
-        "# sspr tune",
-        "",
-        f"- Scene: {data['scene']} at {data['size'][0]}x{data['size'][1]}, {len(data['cameras'])} cameras, "
-        f"{len(data['trials'])} trials{' (interrupted)' if data['interrupted'] else ''}, seed {data['seed']}",
-        f"- Device: {data['device']['GL_RENDERER']} ({data['device']['GL_VERSION']}); clock: {data['clock']}",
-        f"- Budget: {budget}; scene pass {data['scene_pass_ms']:.3f} ms",
-        "- Error: RMSE of the final image over the whole floor against the planar reference of a mirror in "
+    lines = report.header_lines(data, [
+        f"Scene: {data['scene']} at {data['size'][0]}x{data['size'][1]}, {len(data['cameras'])} cameras, "
+        f"{len(data['trials'])} trials, seed {data['seed']}",
+        f"Budget: {budget}; scene pass {data['scene_pass_ms']:.3f} ms",
+        "Error: RMSE of the final image over the whole floor against the planar reference of a mirror in "
         "the floor with the starting floor look, mean over the cameras.",
-        "- Cost: the reflection's ms per frame for the setting's discrete choices, measured once in this run: "
+        "Cost: the reflection's ms per frame for the setting's discrete choices, measured once in this run: "
         f"per camera the median of {COST_ROUNDS} rounds (each the median of {COST_TIMED_FRAMES} frames) "
-        "that each time every setting, then the mean over the cameras.",
-        f"- {data['date']}, `{command}`",
-        "",
-        "## Settings",
-        "",
-        "| parameter | best | start | default |",
-        "|---|---|---|---|",
-    ]
-    for name in data["search"]:
-        values = [settings[key]["params"][name] for key in ("best", "start", "default")]
-        lines.append(f"| `{name}` | " + " | ".join(_value(v) for v in values) + " |")
-    lines.append("| **error** | " + " | ".join(table_number(settings[key]["error"], 5) for key in ("best", "start", "default"))
-                 + " |")
-    lines.append("| **reflection ms** | " + " | ".join(table_number(settings[key]["cost_ms"], 3)
-                                                     for key in ("best", "start", "default")) + " |")
+        "that each time every setting, then the mean over the cameras."])
+    rows = [[f"`{name}`", *(_value(settings[key]["params"][name]) for key in SETTINGS)] for name in data["search"]]
+    rows.append(["**error**", *(table_number(settings[key]["error"], 5) for key in SETTINGS)])
+    rows.append(["**reflection ms**", *(table_number(settings[key]["cost_ms"], 3) for key in SETTINGS)])
     if data["budget_ms"] is not None:
-        lines.append("| **within budget** | " + " | ".join("yes" if settings[key]["within_budget"] else "no"
-                                                         for key in ("best", "start", "default")) + " |")
-    lines += ["", "## Per camera", "",
+        rows.append(["**within budget**", *("yes" if settings[key]["within_budget"] else "no" for key in SETTINGS)])
+    lines += ["## Settings", "", *markdown_table(["parameter", *SETTINGS], rows)]
+    lines += ["## Per camera", "",
               "RMSE floor (the objective), RMSE on the available pixels, coverage of the available pixels, "
-              "FLIP, reflection ms.", "",
-              "| camera | position | target | setting | RMSE floor | RMSE avail | coverage | FLIP | ms |",
-              "|---:|---|---|---|---:|---:|---:|---:|---:|"]
+              "FLIP, reflection ms.", ""]
+    rows = []
     for index, camera in enumerate(data["cameras"]):
-        for key in ("best", "start", "default"):
+        for key in SETTINGS:
             row = settings[key]["cameras"][index]
-            lines.append(f"| {index} | {_vector(camera['position'])} | {_vector(camera['target'])} | {key} | "
-                         f"{table_number(row['rmse_floor'], 5)} | {table_number(row['rmse_available'], 5)} | "
-                         f"{table_number(row['coverage'], 3)} | {table_number(row['flip'], 4)} | "
-                         f"{table_number(row['reflection_ms'], 3)} |")
-    lines += ["", "## Cost of each discrete setting", "", "| setting | reflection ms (mean of cameras) |",
-              "|---|---:|"]
-    for cost in data["costs"]:
-        label = " ".join(f"{k}={v}" for k, v in cost["choices"].items()) or "(no choice searched)"
-        lines.append(f"| {label} | {statistics.fmean(cost['reflection_ms']):.3f} |")
-    lines += ["", "![error against cost](tuning.png)", ""]
+            rows.append([index, _vector(camera["position"]), _vector(camera["target"]), key,
+                         table_number(row["rmse_floor"], 5), table_number(row["rmse_available"], 5),
+                         table_number(row["coverage"], 3), table_number(row["flip"], 4),
+                         table_number(row["reflection_ms"], 3)])
+    lines += markdown_table(["camera", "position", "target", "setting", "RMSE floor", "RMSE avail", "coverage",
+                             "FLIP", "ms"], rows, numeric_from=4)
+    rows = [[" ".join(f"{k}={v}" for k, v in cost["choices"].items()) or "(no choice searched)",
+             f"{statistics.fmean(cost['reflection_ms']):.3f}"] for cost in data["costs"]]
+    lines += ["## Cost of each discrete setting", "",
+              *markdown_table(["setting", "reflection ms (mean of cameras)"], rows, numeric_from=1),
+              "![error against cost](tuning.png)", ""]
     return "\n".join(lines)
 
 
@@ -450,26 +441,18 @@ def plot_tuning(data: dict, path: Path) -> None:
                      color=color, edgecolor="black", linewidth=0.6, zorder=5, label=key)
     if data["budget_ms"] is not None:
         axes.axvline(data["budget_ms"], color="black", linestyle="--", linewidth=1, label="budget")
-    axes.set_xscale("log")
-    axes.set_yscale("log")
-    axes.xaxis.set_minor_formatter(NullFormatter())
-    axes.set_xlabel("reflection ms per frame (log)")
-    axes.set_ylabel("error: RMSE over the floor, mean of cameras (log)")
-    axes.grid(True, which="both", alpha=0.3)
+    report.style_axes(axes, x_log=True, y_log=True, xlabel="reflection ms per frame (log)",
+                      ylabel="error: RMSE over the floor, mean of cameras (log)",
+                      title=f"sspr tune {Path(data['scene']).stem} {data['size'][0]}x{data['size'][1]}: "
+                            f"{len(trials)} trials, {len(data['cameras'])} cameras\n{data['device']['GL_RENDERER']}")
     axes.legend(fontsize=8)
-    axes.set_title(f"sspr tune {Path(data['scene']).stem} {data['size'][0]}x{data['size'][1]}: "
-                   f"{len(trials)} trials, {len(data['cameras'])} cameras\n{data['device']['GL_RENDERER']}",
-                   fontsize=8)
     figure.tight_layout()
-    figure.savefig(path, format="png", dpi=100)
+    report.save_figure(figure, path)
 
 
-def tune_outputs(data: dict, command: str) -> dict:
-    """The tuner's files, as output.write_outputs takes them."""
+def write(directory: Path, data: dict) -> None:
+    """best.toml (a preset), report.md, tuning.png and trials.json (the data but the preset)."""
     record = {key: value for key, value in data.items() if key != "preset"}
-    return {
-        "best.toml": lambda path: path.write_text(data["preset"], encoding="utf-8"),
-        "report.md": lambda path: path.write_text(report_markdown(data, command)),
-        "tuning.png": lambda path: plot_tuning(data, path),
-        "trials.json": lambda path: path.write_text(json.dumps(record, indent=2) + "\n"),
-    }
+    report.write_report(directory, data, report_markdown(data), owned=OUTPUTS, record=(TRIALS, record),
+                        figures={"tuning.png": lambda path: plot_tuning(data, path)},
+                        extra={"best.toml": lambda path: path.write_text(data["preset"], encoding="utf-8")})

@@ -21,10 +21,10 @@ import flip_evaluator
 import numpy as np
 from skimage.metrics import structural_similarity
 
-from .frame import Frame, Renderer
-from .gl.depth import BACKGROUND_DEPTH, NEAR_DEPTH
-from .scene import Floor
-from .view import mirror_matrix
+from ..frame import Frame, Renderer
+from ..gl.depth import BACKGROUND_DEPTH, NEAR_DEPTH
+from ..scene import Floor
+from ..view import mirror_matrix
 
 # How far (relative to its distance from the eye) the point the main depth buffer holds may be
 # from the mirror's world point and still count as that point: wide enough for a surface's slope
@@ -32,59 +32,59 @@ from .view import mirror_matrix
 AVAILABLE_DEPTH_TOLERANCE = 0.02
 
 
-def world_from_depth(depth: np.ndarray, view_proj: np.ndarray) -> np.ndarray:
+def world_from_depth(depth: np.ndarray, clip_from_world: np.ndarray) -> np.ndarray:
     """World points (h, w, 3) at the pixel centres of a (reversed-Z) depth buffer drawn through
-    `view_proj`."""
+    `clip_from_world`."""
     height, width = depth.shape
     x, y = np.meshgrid((np.arange(width) + 0.5) / width, (np.arange(height) + 0.5) / height)
     ndc = np.stack([x * 2 - 1, y * 2 - 1, depth.astype(np.float64), np.ones_like(x)], axis=-1)
-    point = ndc @ np.linalg.inv(view_proj).T
+    point = ndc @ np.linalg.inv(clip_from_world).T
     return point[..., :3] / point[..., 3:]
 
 
-def pixel_rays(size: tuple[int, int], view_proj: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+def pixel_rays(size: tuple[int, int], clip_from_world: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """World-space origin (on the near plane) and direction (to the far plane), (h, w, 3), of the
     ray through each pixel centre."""
     width, height = size
-    near = world_from_depth(np.full((height, width), NEAR_DEPTH), view_proj)
-    return near, world_from_depth(np.full((height, width), BACKGROUND_DEPTH), view_proj) - near
+    near = world_from_depth(np.full((height, width), NEAR_DEPTH), clip_from_world)
+    return near, world_from_depth(np.full((height, width), BACKGROUND_DEPTH), clip_from_world) - near
 
 
-def to_depth(points: np.ndarray, view_proj: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+def to_depth(points: np.ndarray, clip_from_world: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Screen uv (..., 2), depth-buffer value and clip w of world points."""
-    clip = np.concatenate([points, np.ones_like(points[..., :1])], axis=-1) @ view_proj.T
+    clip = np.concatenate([points, np.ones_like(points[..., :1])], axis=-1) @ clip_from_world.T
     w = clip[..., 3]
     safe_w = np.where(w > 0, w, 1.0)
     ndc = clip[..., :3] / safe_w[..., None]
     return ndc[..., :2] * 0.5 + 0.5, ndc[..., 2], w
 
 
-def floor_mask(depth: np.ndarray, view_proj: np.ndarray, floor: Floor) -> np.ndarray:
+def floor_mask(depth: np.ndarray, clip_from_world: np.ndarray, floor: Floor) -> np.ndarray:
     """Pixels where the floor is drawn: the pixel's ray meets the floor inside its extent, in
     front of the camera and in front of whatever the scene's depth buffer holds there."""
     height, width = depth.shape
-    origin, direction = pixel_rays((width, height), view_proj)
+    origin, direction = pixel_rays((width, height), clip_from_world)
     with np.errstate(divide="ignore", invalid="ignore"):
         t = (floor.height - origin[..., 1]) / direction[..., 1]
     hit = origin + direction * np.nan_to_num(t)[..., None]
     inside = ((t > 0) & (t <= 1) & (np.abs(hit[..., 0]) <= floor.extent[0] / 2)
               & (np.abs(hit[..., 2]) <= floor.extent[1] / 2))
-    _, floor_depth, _ = to_depth(hit, view_proj)
+    _, floor_depth, _ = to_depth(hit, clip_from_world)
     return inside & (floor_depth >= depth)  # reversed-Z: nearer is larger
 
 
-def available_mask(main_depth: np.ndarray, mirror_depth: np.ndarray, view_proj: np.ndarray,
+def available_mask(main_depth: np.ndarray, mirror_depth: np.ndarray, clip_from_world: np.ndarray,
                    mirror_view_proj: np.ndarray, eye, floor: np.ndarray) -> np.ndarray:
     """Floor pixels whose mirrored world point is visible to the main camera: it projects onto
     the screen, and the main depth buffer at that pixel holds the same point (within the
     tolerance, relative to its distance from the eye)."""
     height, width = main_depth.shape
     points = world_from_depth(mirror_depth, mirror_view_proj)  # the real points the mirror shows
-    uv, _, w = to_depth(points, view_proj)
+    uv, _, w = to_depth(points, clip_from_world)
     on_screen = floor & (mirror_depth > BACKGROUND_DEPTH) & (w > 0) & np.all((uv >= 0) & (uv < 1), axis=-1)
     column = np.clip((uv[..., 0] * width).astype(int), 0, width - 1)
     row = np.clip((uv[..., 1] * height).astype(int), 0, height - 1)
-    seen = world_from_depth(main_depth, view_proj)[row, column]
+    seen = world_from_depth(main_depth, clip_from_world)[row, column]
     gap = np.linalg.norm(seen - points, axis=-1)
     distance = np.linalg.norm(points - np.asarray(eye), axis=-1)
     return on_screen & (main_depth[row, column] > BACKGROUND_DEPTH) & (gap <= AVAILABLE_DEPTH_TOLERANCE * distance)
@@ -144,14 +144,14 @@ def evaluate(frame: Frame, reference: Frame, floor: Floor) -> tuple[dict, np.nda
     """Every metric of a method's frame against the planar reference's frame of the same view
     (both rendered with dump=True). Returns the metrics and the FLIP heat map."""
     buffers = frame.buffers
-    view_proj = frame.view.view_proj
+    clip_from_world = frame.view.clip_from_world
     main_depth = buffers["depth"]
     height, width = main_depth.shape
-    floor_pixels = floor_mask(main_depth, view_proj, floor)
+    floor_pixels = floor_mask(main_depth, clip_from_world, floor)
     # The mirror depth is the reference's, so it unprojects through the reference's plane (sspr
     # tune measures frames whose follow_offset differs from the reference's).
-    available = available_mask(main_depth, reference.buffers["mirror_depth"], view_proj,
-                               view_proj @ mirror_matrix(reference.view.plane_y), frame.view.camera.position,
+    available = available_mask(main_depth, reference.buffers["mirror_depth"], clip_from_world,
+                               clip_from_world @ mirror_matrix(reference.view.plane_y), frame.view.camera.position,
                                floor_pixels)
     filled = filled_mask(buffers["reflection"], (width, height))
     rmse_available, psnr_available = rmse_psnr(frame.final, reference.final, available)

@@ -1,0 +1,1 @@
+"""The tools built on the engine: metrics, bench, tune, hardcases and their reports."""

@@ -1,0 +1,428 @@
+"""`sspr bench`: speed against error, and how the cost scales.
+
+For every scene and size it times each reflection method at each of its bench settings (every
+method in passes.REFLECTION_METHODS, so a new variant is measured as soon as it exists),
+measures its error against the planar reference and lists the GPU memory it holds; after each
+timed SSPR frame it times the bandwidth baseline (tools/bandwidth_baseline.py) at the same RT
+size. Then it measures how the reflection's cost grows with the triangle count at every size
+(SSPR's should stay flat, the planar re-render's should grow; where they cross), with the
+resolution (cost per pixel), and what a frame costs the CPU in Python
+(timing.cpu_side_per_frame).
+
+Times are per pass, with the clock that is right for the device (timing.py): warm-up frames
+first, then the median of the timed runs. Every report names the device and the clock.
+"""
+
+from __future__ import annotations
+
+import functools
+import math
+from dataclasses import dataclass
+from pathlib import Path
+
+from matplotlib.figure import Figure
+
+from ..frame import Renderer
+from ..gl.context import renderer_info
+from ..gl.memory import held_memory
+from ..passes import REFLECTION_METHODS
+from ..passes.targets import scaled_size
+from ..scene import Camera, Floor, Light, Scene, SceneObject, load_scene, primitives
+from ..timing import cpu_side_per_frame, time_frames, timer_for
+from . import metrics, report
+from .bandwidth_baseline import BandwidthBaseline
+from .report import markdown_table, table_number
+
+FIGURES = ("speed_vs_error.png", "scaling.png")
+OUTPUTS = (report.REPORT, report.RECORD, *FIGURES)
+BASELINE = "bandwidth_baseline"
+
+
+@dataclass(frozen=True)
+class Plan:
+    scenes: list[str]
+    sizes: list[tuple[int, int]]
+    warmup: int
+    runs: int
+    sphere_subdivisions: tuple[int, ...]  # the triangle-count series: 12 spheres at each
+
+    @classmethod
+    def make(cls, scenes, sizes, quick: bool, runs: int | None) -> Plan:
+        return cls(
+            scenes=scenes or (["default", "hall"] if quick else ["default", "hall", "dense"]),
+            sizes=sizes or ([(320, 180)] if quick else [(640, 360), (1280, 720)]),
+            warmup=1 if quick else 3,
+            runs=runs or (3 if quick else 15),
+            sphere_subdivisions=(3, 4, 5) if quick else (3, 4, 5, 6),
+        )
+
+    @property
+    def cpu_sizes(self) -> list[tuple[int, int]]:
+        """The smallest and the largest size: the Python work of a frame should not grow with pixels."""
+        by_pixels = sorted(set(self.sizes), key=lambda size: size[0] * size[1])
+        return list(dict.fromkeys((by_pixels[0], by_pixels[-1])))
+
+    @property
+    def resolution_series(self) -> list[tuple[int, int]]:
+        """A quarter, a half and all of the largest size."""
+        width, height = max(self.sizes, key=lambda size: size[0] * size[1])
+        return [(max(width // d, 8), max(height // d, 8)) for d in (4, 2, 1)]
+
+
+def configurations() -> list[dict]:
+    """Every reflection method at each of its bench settings."""
+    configs = []
+    for name, method in REFLECTION_METHODS.items():
+        for settings in method.bench_settings:
+            label = " ".join([name, *(f"{key}={value}" for key, value in settings.items())])
+            configs.append({"label": label, "method": name, "settings": settings})
+    return configs
+
+
+def default_configurations() -> list[dict]:
+    """One configuration per method, at the scene's own settings, for the scaling series."""
+    return [{"label": name, "method": name, "settings": {}} for name in REFLECTION_METHODS]
+
+
+def scaling_scene(subdivisions: int) -> Scene:
+    """Twelve icospheres on a floor, 20 * 4**subdivisions triangles each, in the view of a fixed
+    camera: the same picture at every triangle count."""
+    objects = []
+    for index in range(12):
+        mesh = primitives.build("sphere", {"radius": 0.5, "subdivisions": subdivisions})
+        position = (-3.0 + 2.0 * (index % 4), 0.5, 1.0 - 2.0 * (index // 4))
+        objects.append(SceneObject(f"sphere_{index}", mesh.apply_translation(position), (0.7, 0.5, 0.3)))
+    return Scene(path=Path(f"<12 spheres, subdivisions {subdivisions}>"),
+                 camera=Camera(position=(0.0, 2.5, 7.0), target=(0.0, 0.4, -1.0)),
+                 light=Light(direction=(-0.3, -1.0, -0.4)), floor=Floor(), objects=tuple(objects))
+
+
+def memory_of(renderer: Renderer, method: str) -> dict[str, list[dict]]:
+    """The GPU targets of the frame (colour, depth: every method needs them) and those the method
+    holds at the size and settings it last ran at."""
+    return {"frame": held_memory(renderer.targets), "method": held_memory(renderer.method(method))}
+
+
+class Stopped(Exception):
+    """Ctrl-C asked the run to stop; raised between two measurements."""
+
+
+def run(ctx, plan: Plan, command: str, interruption: report.Interruption) -> dict:
+    """Every section of the bench; after Ctrl-C, the sections done so far, marked partial."""
+    data = report.run_data("sspr bench", renderer_info(ctx), timer_for(ctx).clock, command)
+    data.update({"warmup_frames": plan.warmup, "timed_runs": plan.runs, "statistic": "median per pass",
+                 "reference": "planar reflection at full size", "results": [], "triangle_scaling": [],
+                 "crossover": [], "resolution_scaling": [], "cpu_side": []})
+    configs, scaling_configs = configurations(), default_configurations()
+    jobs = (len(plan.scenes) * len(plan.sizes) * len(configs)
+            + len(plan.sphere_subdivisions) * len(plan.sizes) * len(scaling_configs)
+            + len(plan.resolution_series) * len(scaling_configs)
+            + len(plan.cpu_sizes) * len(scaling_configs))
+    with report.progress(jobs, "sspr bench") as bar:
+        def step(what: str):
+            if interruption.requested:
+                raise Stopped
+            bar.set_postfix_str(what)
+            bar.update()
+
+        try:
+            _speed_against_error(ctx, plan, configs, data["results"], step)
+            _triangle_scaling(ctx, plan, scaling_configs, data["triangle_scaling"], step)
+            data["crossover"] = crossovers(data["triangle_scaling"])
+            _resolution_scaling(ctx, plan, scaling_configs, data["resolution_scaling"], step)
+            _cpu_side(ctx, plan, scaling_configs, data["cpu_side"], step)
+        except Stopped:
+            data["partial"] = f"interrupted after {bar.n} of {jobs} measurements"
+    return data
+
+
+def _speed_against_error(ctx, plan: Plan, configs, rows: list, step) -> None:
+    baseline = BandwidthBaseline(ctx)
+    for scene_name in plan.scenes:
+        renderer = Renderer(ctx, load_scene(scene_name))
+        for size in plan.sizes:
+            for config in configs:
+                step(f"{scene_name} {size[0]}x{size[1]} {config['label']}")
+                params = renderer.scene.params.replace(method=config["method"], **config["settings"])
+                rt_size = scaled_size(size, params.rt_scale)
+                beside = ({BASELINE: lambda: baseline.run(renderer.targets, rt_size)}
+                          if config["method"] == "sspr" else None)
+                times = time_frames(renderer, size, params, plan.warmup, plan.runs, beside=beside)
+                frame = renderer.render(size, params, dump=True)
+                scores, _, _ = metrics.against_reference(renderer, frame)
+                rows.append({"scene": scene_name, "size": list(size), **config, **times,
+                             "rt_size": list(frame.reflection_size), "metrics": scores,
+                             "memory": memory_of(renderer, config["method"])})
+    baseline.release()
+
+
+def _triangle_scaling(ctx, plan: Plan, configs, rows: list, step) -> None:
+    for subdivisions in plan.sphere_subdivisions:
+        scene = scaling_scene(subdivisions)
+        renderer = Renderer(ctx, scene)
+        for size in plan.sizes:
+            for config in configs:
+                step(f"{scene.triangle_count} triangles {size[0]}x{size[1]} {config['label']}")
+                times = time_frames(renderer, size, scene.params.replace(method=config["method"]),
+                                    plan.warmup, plan.runs)
+                rows.append({"triangles": scene.triangle_count, "size": list(size), "label": config["label"],
+                             **times})
+
+
+def _resolution_scaling(ctx, plan: Plan, configs, rows: list, step) -> None:
+    renderer = Renderer(ctx, load_scene(plan.scenes[0]))
+    for size in plan.resolution_series:
+        for config in configs:
+            step(f"{size[0]}x{size[1]} {config['label']}")
+            times = time_frames(renderer, size, renderer.scene.params.replace(method=config["method"]),
+                                plan.warmup, plan.runs)
+            pixels = size[0] * size[1]
+            rows.append({"scene": plan.scenes[0], "size": list(size), "pixels": pixels, "label": config["label"],
+                         **times, "reflection_ns_per_pixel": times["reflection_ms"] * 1e6 / pixels})
+
+
+def _cpu_side(ctx, plan: Plan, configs, rows: list, step) -> None:
+    renderer = Renderer(ctx, load_scene(plan.scenes[0]))
+    for size in plan.cpu_sizes:
+        for config in configs:
+            step(f"CPU side {size[0]}x{size[1]} {config['label']}")
+            params = renderer.scene.params.replace(method=config["method"])
+            for _ in range(plan.warmup):
+                renderer.draw(size, params)
+            rows.append({"scene": plan.scenes[0], "size": list(size), "label": config["label"],
+                         **cpu_side_per_frame(functools.partial(renderer.draw, size, params), plan.runs)})
+
+
+def crossovers(triangle_scaling: list[dict]) -> list[dict]:
+    """Per size: how much SSPR's and the planar re-render's costs grow over the triangle series,
+    and the triangle count where SSPR becomes the cheaper one, interpolated between the two
+    counts around the change in log-log space (None where it is cheaper from the first count, or
+    never in the series: `sspr_cheaper` says which)."""
+    crossings = []
+    for size in dict.fromkeys(tuple(row["size"]) for row in triangle_scaling):
+        def series(label, size=size):
+            return sorted((row["triangles"], row["reflection_ms"]) for row in triangle_scaling
+                          if row["label"] == label and tuple(row["size"]) == size)
+        sspr, planar = series("sspr"), series("planar")
+        if not sspr or len(planar) != len(sspr):  # a partial run stopped inside this size
+            continue
+        triangles = [count for count, _ in sspr]
+        gaps = [math.log(p / s) for (_, s), (_, p) in zip(sspr, planar, strict=True)]  # > 0: SSPR cheaper
+        crossing = None
+        for i in range(1, len(gaps)):
+            if gaps[i - 1] <= 0 < gaps[i]:
+                t = -gaps[i - 1] / (gaps[i] - gaps[i - 1])
+                crossing = math.exp(math.log(triangles[i - 1]) + t * math.log(triangles[i] / triangles[i - 1]))
+                break
+        crossings.append({
+            "size": list(size), "triangles": [triangles[0], triangles[-1]],
+            "sspr_growth": sspr[-1][1] / sspr[0][1], "planar_growth": planar[-1][1] / planar[0][1],
+            "sspr_cheaper": "from the start" if gaps[0] > 0 else ("never" if crossing is None else "from crossover"),
+            "crossover_triangles": crossing,
+        })
+    return crossings
+
+
+def per_rt_texel(results: list[dict]) -> list[dict]:
+    """The SSPR's (seed encoding, image) ns per RT texel at each RT scale, and its ratio to RT
+    scale 1's, per scene and size: a fixed overhead would make the small targets dearer."""
+    rows = []
+    for (scene, size), group in _grouped_by(results, lambda row: (row["scene"], tuple(row["size"]))):
+        costs = {row["settings"]["rt_scale"]: row["reflection_ms"] * 1e6 / (row["rt_size"][0] * row["rt_size"][1])
+                 for row in group if row["method"] == "sspr" and set(row["settings"]) == {"rt_scale"}}
+        if 1 in costs:
+            rows.append({"scene": scene, "size": list(size), "ns_per_texel": costs,
+                         "ratio_to_scale_1": {scale: cost / costs[1] for scale, cost in costs.items()}})
+    return rows
+
+
+def _grouped_by(rows, key):
+    groups = {}
+    for row in rows:
+        groups.setdefault(key(row), []).append(row)
+    return groups.items()
+
+
+def _mib(rows) -> str:
+    return f"{sum(row['bytes'] for row in rows) / 2**20:.2f}"
+
+
+def _size(size) -> str:
+    return f"{size[0]}x{size[1]}"
+
+
+def report_markdown(data: dict) -> str:
+    lines = report.header_lines(data, [
+        f"{data['statistic']} of {data['timed_runs']} runs after {data['warmup_frames']} warm-up frames",
+        f"Truth: {data['reference']}; errors on the final image, RMSE/PSNR over the *available* floor pixels "
+        "(what a screen-space method can know) and over the whole floor"])
+    lines += ["## Speed against error", ""]
+    lines += markdown_table(
+        ["scene", "size", "method", "reflection ms", "frame ms", "coverage", "holes", "leak", "RMSE avail",
+         "PSNR avail", "RMSE floor", "FLIP", "SSIM"],
+        ([row["scene"], _size(row["size"]), row["label"], table_number(row["reflection_ms"], 2),
+          table_number(row["frame_ms"], 2), *_metric_cells(row["metrics"])] for row in data["results"]),
+        numeric_from=3)
+    lines += ["![speed against error](speed_vs_error.png)", ""]
+    lines += _baseline_section(data) + _memory_section(data) + _triangle_section(data)
+    lines += _resolution_section(data) + ["![scaling](scaling.png)", ""] + _cpu_section(data)
+    return "\n".join(lines)
+
+
+def _metric_cells(m: dict) -> list[str]:
+    return [table_number(m["coverage"]), table_number(m["holes"]), table_number(m["leak"]),
+            table_number(m["rmse_available"], 4), table_number(m["psnr_available"], 1),
+            table_number(m["rmse_floor"], 4), table_number(m["flip"], 4), table_number(m["ssim"])]
+
+
+def _baseline_section(data: dict) -> list[str]:
+    lines = ["## Against the bandwidth baseline", "",
+             "The baseline pass reads the depth under each RT texel once and writes one uint per texel, at "
+             "the same RT size, after each timed SSPR frame; the SSPR's time is all its passes (clear, "
+             "project, pick for the exact encoding, resolve). The target at RT scale 1: at most 3 times the "
+             "baseline.", ""]
+    rows = [[row["scene"], _size(row["size"]), row["label"], _size(row["rt_size"]),
+             table_number(row["reflection_ms"], 2), table_number(row["beside_ms"][BASELINE], 2),
+             table_number(row["reflection_ms"] / row["beside_ms"][BASELINE], 2)]
+            for row in data["results"] if "beside_ms" in row]
+    return lines + markdown_table(["scene", "size", "method", "RT size", "SSPR ms", "baseline ms", "SSPR / baseline"],
+                                  rows, numeric_from=4)
+
+
+def _memory_section(data: dict) -> list[str]:
+    """Per size and method, for the first scene (the targets depend on the size, not the scene)."""
+    if not data["results"]:
+        return []
+    first_scene = data["results"][0]["scene"]
+    lines = ["## GPU memory", "",
+             "What each method holds at each size, read off its moderngl textures and buffers "
+             "(texels x components x bytes; driver padding not counted), beside the frame's colour and "
+             "depth that every method needs.", ""]
+    rows = []
+    for row in data["results"]:
+        if row["scene"] == first_scene:
+            own, frame = row["memory"]["method"], row["memory"]["frame"]
+            targets = ", ".join(f"{target['name']} ({target['format']}) {target['bytes']:,} B" for target in own)
+            rows.append([_size(row["size"]), row["label"], targets, _mib(own), _mib(frame), _mib(own + frame)])
+    return lines + markdown_table(["size", "method", "its targets", "its MiB", "frame MiB", "total MiB"],
+                                  rows, numeric_from=3)
+
+
+def _triangle_section(data: dict) -> list[str]:
+    labels = _labels(data["triangle_scaling"])
+    lines = ["## Cost as the scene grows", ""]
+    rows = [[_size(size), triangles, *(table_number(r["reflection_ms"], 2) for r in group),
+             table_number(group[0]["passes_ms"]["scene"], 2)]
+            for (size, triangles), group in sorted(_grouped_by(data["triangle_scaling"],
+                                                               lambda row: (tuple(row["size"]), row["triangles"])))]
+    lines += markdown_table(["size", "triangles", *(f"{label} ms" for label in labels), "scene pass ms"], rows,
+                            numeric_from=1)
+    lines += ["SSPR time at the most triangles over its time at the fewest (the target: at most 1.15), the "
+              "same for the planar re-render, and the triangle count from which SSPR is the cheaper "
+              "(log-log interpolation between the measured counts):", ""]
+    rows = []
+    for row in data["crossover"]:
+        low, high = row["triangles"]
+        cheaper = {"from crossover": f"from {row['crossover_triangles'] or 0:,.0f} triangles",
+                   "from the start": f"at every count (from {low} or fewer)",
+                   "never": "never in range"}[row["sspr_cheaper"]]
+        rows.append([_size(row["size"]), f"{low}..{high}", table_number(row["sspr_growth"], 2),
+                     table_number(row["planar_growth"], 2), cheaper])
+    return lines + markdown_table(["size", "triangles", "SSPR growth", "planar growth", "SSPR cheaper than planar"],
+                                  rows, numeric_from=2)
+
+
+def _resolution_section(data: dict) -> list[str]:
+    labels = _labels(data["resolution_scaling"])
+    lines = ["## Cost as the resolution grows", ""]
+    rows = [[_size(group[0]["size"]), *(f"{table_number(r['reflection_ms'], 2)} "
+                                        f"({table_number(r['reflection_ns_per_pixel'], 1)})" for r in group)]
+            for _, group in sorted(_grouped_by(data["resolution_scaling"], lambda row: row["pixels"]))]
+    lines += markdown_table(["size", *(f"{label} ms (ns/pixel)" for label in labels)], rows, numeric_from=1)
+    lines += ["SSPR (seed encoding, image) ns per RT texel, and as a multiple of RT scale 1's (the target: "
+              "at most 1.5 at scales 2 and 4):", ""]
+    rows = []
+    for row in per_rt_texel(data["results"]):
+        cells = [f"{table_number(row['ns_per_texel'][scale], 1)} ({table_number(row['ratio_to_scale_1'][scale], 2)})"
+                 if scale in row["ns_per_texel"] else "-" for scale in (2, 4)]
+        rows.append([row["scene"], _size(row["size"]), table_number(row["ns_per_texel"][1], 1), *cells])
+    return lines + markdown_table(["scene", "size", "rt_scale 1 ns/texel", "rt_scale 2 ns/texel (x)",
+                                   "rt_scale 4 ns/texel (x)"], rows, numeric_from=2)
+
+
+def _cpu_section(data: dict) -> list[str]:
+    lines = ["## CPU side per frame", "",
+             "Renderer.draw on warm frames without a timer, under cProfile: Python ms is the time in Python "
+             "frames and non-GL C calls (numpy), an upper bound (the profiler's overhead is in it); GL-call ms "
+             "is the time inside moderngl's C calls, where a software renderer also runs the GPU work "
+             "(its threads also share the CPU with Python, which slows Python at large sizes); function calls "
+             "per frame are what no contention changes. The target: Python under 1 ms, no GPU object made, "
+             "no shader compiled.", ""]
+    rows = [[row["scene"], _size(row["size"]), row["label"], table_number(row["python_ms"], 3),
+             table_number(row["gl_calls_ms"], 2), f"{row['calls_per_frame']:.0f}", row["gl_objects_made"],
+             row["shaders_compiled"]] for row in data["cpu_side"]]
+    return lines + markdown_table(["scene", "size", "method", "Python ms", "GL-call ms", "calls per frame",
+                                   "GPU objects made", "shaders compiled"], rows, numeric_from=3)
+
+
+def _labels(rows):
+    return list(dict.fromkeys(row["label"] for row in rows))
+
+
+def plot_speed_vs_error(data: dict, path: Path):
+    """One panel per scene and size: each configuration's reflection time against its error on
+    the available floor pixels, the Pareto view to tune by (down and left is better)."""
+    scenes = list(dict.fromkeys(row["scene"] for row in data["results"])) or ["(none measured)"]
+    sizes = list(dict.fromkeys(tuple(row["size"]) for row in data["results"])) or [(0, 0)]
+    figure = Figure(figsize=(max(4.2 * len(sizes), 7.0), 3.4 * len(scenes) + 0.8))
+    panels = figure.subplots(len(scenes), len(sizes), squeeze=False, sharey=True)
+    methods = list(REFLECTION_METHODS)
+    for row in data["results"]:
+        error = row["metrics"]["rmse_available"]
+        if error is None:
+            continue
+        axes = panels[scenes.index(row["scene"])][sizes.index(tuple(row["size"]))]
+        axes.scatter(row["reflection_ms"], error, color=f"C{methods.index(row['method'])}", s=40,
+                     edgecolor="black", linewidth=0.5, label=row["method"])
+        axes.annotate(row["label"].replace(" rt_scale=", " rt").replace(" ssr_", " "),
+                      (row["reflection_ms"], error), textcoords="offset points", xytext=(4, 3), fontsize=7)
+    for r, scene in enumerate(scenes):
+        for c, size in enumerate(sizes):
+            axes = panels[r][c]
+            report.style_axes(axes, x_log=bool(data["results"]), title=f"{scene} {_size(size)}",
+                              xlabel="reflection ms per frame (log)" if r == len(scenes) - 1 else "",
+                              ylabel="RMSE, available pixels" if c == 0 else "")
+            axes.margins(x=0.25, y=0.15)
+    handles = {label: handle for axes in panels.flat for handle, label in zip(*axes.get_legend_handles_labels(),
+                                                                                strict=True)}
+    if handles:
+        figure.legend(handles.values(), handles.keys(), loc="lower center", ncol=len(handles), fontsize=8)
+    figure.suptitle(f"Speed against error (truth: planar reference) on {report.device_caption(data)}", fontsize=8)
+    figure.tight_layout(rect=(0, 0.04, 1, 1))
+    report.save_figure(figure, path)
+
+
+def plot_scaling(data: dict, path: Path):
+    figure = Figure(figsize=(10, 4))
+    by_triangles, by_pixels = figure.subplots(1, 2)
+    for (label, size), rows in _grouped_by(data["triangle_scaling"], lambda row: (row["label"], tuple(row["size"]))):
+        by_triangles.plot([r["triangles"] for r in rows], [r["reflection_ms"] for r in rows], "o-",
+                          label=f"{label} {_size(size)}")
+    for label in _labels(data["resolution_scaling"]):
+        rows = [r for r in data["resolution_scaling"] if r["label"] == label]
+        by_pixels.plot([r["pixels"] for r in rows], [r["reflection_ms"] for r in rows], "o-", label=label)
+    for axes, title, xlabel, rows in (
+            (by_triangles, "reflection cost as the scene grows", "triangles", data["triangle_scaling"]),
+            (by_pixels, "reflection cost as the resolution grows", "pixels", data["resolution_scaling"])):
+        report.style_axes(axes, x_log=bool(rows), y_log=bool(rows), xlabel=xlabel, ylabel="ms per frame", title=title)
+        if rows:
+            axes.legend(fontsize=7)
+    figure.suptitle(report.device_caption(data), fontsize=8)
+    figure.tight_layout()
+    report.save_figure(figure, path, dpi=110)
+
+
+def write(directory: Path, data: dict) -> None:
+    report.write_report(directory, data, report_markdown(data), owned=OUTPUTS, figures={
+        "speed_vs_error.png": lambda path: plot_speed_vs_error(data, path),
+        "scaling.png": lambda path: plot_scaling(data, path)})

@@ -1,0 +1,80 @@
+"""What the tests share, besides the fixtures in conftest.py: running the CLI, counting GPU
+objects, and the scenes several tests build on. Tests import from here, never from each other."""
+
+import contextlib
+import io
+import subprocess
+import sys
+
+import numpy as np
+
+from sspr_gl import cli
+
+
+def run_sspr(*args, cwd=None, env=None, timeout=120):
+    """The `sspr` command in a fresh interpreter."""
+    return subprocess.run([sys.executable, "-m", "sspr_gl", *map(str, args)],
+                          capture_output=True, text=True, cwd=cwd, env=env, timeout=timeout)
+
+
+def run_in_process(argv):
+    """cli.main in this process (no interpreter start-up); returns (exit code, stderr)."""
+    stderr = io.StringIO()
+    with contextlib.redirect_stderr(stderr), contextlib.redirect_stdout(io.StringIO()):
+        try:
+            code = cli.main(argv)
+        except SystemExit as exit_:
+            code = exit_.code
+    return code, stderr.getvalue()
+
+
+GPU_FACTORIES = ("buffer", "texture", "texture_array", "depth_texture", "framebuffer", "renderbuffer", "program",
+                 "compute_shader", "vertex_array", "query", "sampler")
+
+
+def record_gpu_objects(ctx, monkeypatch, record):
+    """Call record(factory name, object) for every GPU object made through the context."""
+    context_type = type(ctx)
+    for name in GPU_FACTORIES:
+        original = getattr(context_type, name)
+
+        def recording(self, *args, _original=original, _name=name, **kwargs):
+            made = _original(self, *args, **kwargs)
+            record(_name, made)
+            return made
+        monkeypatch.setattr(context_type, name, recording)
+
+
+# A unit box on the floor, seen from the front and above; its front face is the plane z = 0.5.
+# Fades and LR stretch are off so that only the mirror geometry decides where texels land.
+BOX_SCENE = """
+    [camera]
+    position = [0.0, 1.6, 4.0]
+    target = [0.0, 0.3, 0.0]
+    fov_y = 50.0
+    [light]
+    direction = [0.0, -1.0, -0.5]
+    [floor]
+    extent = [20.0, 20.0]
+    [sspr]
+    lr_stretch_intensity = 0.0
+    fade_vertical = 0.0
+    fade_horizontal = 0.0
+    [[objects]]
+    name = "box"
+    shape = "box"
+    size = [1.0, 1.0, 1.0]
+    position = [0.0, 0.5, 0.0]
+    color = [0.9, 0.1, 0.1]
+    {extra}
+"""
+# A tall wall behind the box: its sources compete with the box's for the box's mirror image.
+WALL = """
+    [[objects]]
+    name = "wall"
+    shape = "box"
+    size = [4.0, 3.0, 0.2]
+    position = [0.0, 1.5, -1.5]
+    color = [0.1, 0.1, 0.9]
+"""
+FRONT_FACE = np.array([[-0.5, 0.0, 0.5], [0.5, 0.0, 0.5], [0.5, 1.0, 0.5], [-0.5, 1.0, 0.5]])
