@@ -34,7 +34,7 @@ from . import resources
 from .errors import EXIT_BAD_INPUT, UserError, exit_status
 from .frame import Frame, Renderer
 from .gl.context import BACKEND_VARIABLE, BACKENDS, create_headless_context, renderer_info
-from .output import save_npz, unpremultiply, write_outputs, write_png
+from .output import make_directory, save_npz, unpremultiply, write_outputs, write_png
 from .preset import load_preset
 from .scene import load_scene
 from .scene.camera import FOV_RANGE
@@ -326,8 +326,10 @@ def run_render(args) -> None:
 
 
 def run_view(args) -> None:
-    if args.screenshot is not None and args.frames is None:
-        raise UserError("--screenshot needs --frames")
+    if args.screenshot is not None:
+        if args.frames is None:
+            raise UserError("--screenshot needs --frames")
+        make_directory(args.screenshot.parent, f"--screenshot {args.screenshot}:")  # before the window opens
     from .viewer.state import ViewerState  # the viewer's modules load glfw and imgui: only for `view`
     from .viewer.window import run
 

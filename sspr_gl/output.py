@@ -43,16 +43,21 @@ def _ctrl_c_held():
         signal.pthread_sigmask(signal.SIG_SETMASK, held)
 
 
+def make_directory(directory: Path, flag: str = "--out") -> None:
+    """`directory` and its parents, or UserError naming `flag`."""
+    try:
+        directory.mkdir(parents=True, exist_ok=True)
+    except OSError as error:
+        raise UserError(f"{flag} {directory}: cannot create the directory: {error}") from None
+
+
 def write_outputs(directory: Path, outputs: dict[str, Callable[[Path], None]], owned: Iterable[str] = (),
                   flag: str = "--out") -> None:
     """Write every output under a temporary name, then move them all into place and remove the
     files of `owned` (the names this kind of run may write) that this run does not write, so
     that nothing of an earlier run is left beside its outputs. `flag` is what gave `directory`,
     for the messages."""
-    try:
-        directory.mkdir(parents=True, exist_ok=True)
-    except OSError as error:
-        raise UserError(f"{flag} {directory}: cannot create the directory: {error}") from None
+    make_directory(directory, flag)
     staged = []
     try:
         for name, write in outputs.items():

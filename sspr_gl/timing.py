@@ -21,7 +21,7 @@ import time
 from collections import defaultdict
 from collections.abc import Callable, Iterator
 from contextlib import contextmanager
-from typing import TYPE_CHECKING, Protocol
+from typing import TYPE_CHECKING, Protocol, runtime_checkable
 
 import moderngl
 
@@ -39,6 +39,7 @@ if TYPE_CHECKING:
 FRAME_PASSES = ("scene", "floor")
 
 
+@runtime_checkable
 class Timer(Protocol):
     """What a frame is timed with: each pass runs inside `measure(name)`, and `end_frame` follows
     every frame."""

@@ -5,9 +5,9 @@ to raise on any floating-point error. Shared helpers are in support.py."""
 
 import textwrap
 
-import moderngl
 import numpy as np
 import pytest
+from support import reset_state
 
 from sspr_gl.errors import UserError
 from sspr_gl.frame import Renderer
@@ -38,20 +38,6 @@ def gl_clean(request):
     yield
     assert context.error == "GL_NO_ERROR"
     reset_state(context)
-
-
-def reset_state(ctx):
-    """The context's fixed-function state back to GL's defaults, as moderngl's own conftest does:
-    what a test (or a frame) leaves set must not reach the next test. A Renderer sets what it
-    needs at the start of every frame, so a reset never changes how it draws."""
-    ctx.blend_func = moderngl.DEFAULT_BLENDING
-    ctx.blend_equation = moderngl.FUNC_ADD
-    ctx.enable_only(moderngl.NOTHING)
-    ctx.depth_func = "<"
-    ctx.front_face = "ccw"
-    ctx.cull_face = "back"
-    ctx.wireframe = False
-    ctx.polygon_offset = 0.0, 0.0
 
 
 @pytest.fixture(autouse=True)

@@ -6,6 +6,7 @@ import io
 import subprocess
 import sys
 
+import moderngl
 import numpy as np
 
 from sspr_gl import cli
@@ -26,6 +27,20 @@ def run_in_process(argv):
         except SystemExit as exit_:
             code = exit_.code
     return code, stderr.getvalue()
+
+
+def reset_state(ctx):
+    """The context's fixed-function state back to GL's defaults, as moderngl's own conftest does:
+    what a test (or a frame) leaves set must not reach the next test. A Renderer sets what it
+    needs at the start of every frame, so a reset never changes how it draws."""
+    ctx.blend_func = moderngl.DEFAULT_BLENDING
+    ctx.blend_equation = moderngl.FUNC_ADD
+    ctx.enable_only(moderngl.NOTHING)
+    ctx.depth_func = "<"
+    ctx.front_face = "ccw"
+    ctx.cull_face = "back"
+    ctx.wireframe = False
+    ctx.polygon_offset = 0.0, 0.0
 
 
 GPU_FACTORIES = ("buffer", "texture", "texture_array", "depth_texture", "framebuffer", "renderbuffer", "program",

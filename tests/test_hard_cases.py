@@ -200,4 +200,5 @@ def test_any_view_mirrors_back_and_the_exact_pick_is_the_lowest(box_and_wall, ca
                 texel = (corner + [dx, dy]).astype(int)
                 inside = safe & np.all((texel >= 0) & (texel < size), axis=1)
                 winner = heights[texel[inside, 1], texel[inside, 0]]
+                assert (winner >= 0).all(), "a texel a source surely reaches is written"
                 assert (winner <= cand_height[inside] * (1 + 1e-5) + 1e-6).all()

@@ -151,12 +151,12 @@ def test_ctrl_c_stops_the_search_after_the_trial_under_way_and_keeps_the_best_so
     with Interruption() as interruption:
         data = tune.run(ctx, scene, scene.params.replace(**BAD_START), cameras, small_plan(trials=50), "sspr tune",
                         interruption)
-    assert data["partial"] == "interrupted after 5 of 50 trials"
+    assert data["partial"] == "stopped after 5 of 50 trials"
     assert [t["number"] for t in data["trials"]] == [0, 1, 2, 3, 4]
     assert data["settings"]["best"]["error"] == min(t["error"] for t in data["trials"])
     with pytest.raises(Interrupted, match="wrote a partial report"):
         tune.write(tmp_path, data)
-    assert "Partial: interrupted after 5 of 50 trials" in (tmp_path / "report.md").read_text()
+    assert "Partial: stopped after 5 of 50 trials" in (tmp_path / "report.md").read_text()
     assert sorted(p.name for p in tmp_path.iterdir()) == sorted(tune.OUTPUTS)
 
 

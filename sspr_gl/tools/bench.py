@@ -118,12 +118,16 @@ def run(ctx, plan: Plan, command: str, interruption: report.Interruption) -> dic
             + len(plan.sphere_subdivisions) * len(plan.sizes) * len(scaling_configs)
             + len(plan.resolution_series) * len(scaling_configs)
             + len(plan.cpu_sizes) * len(scaling_configs))
+    done = 0
     with report.progress(jobs, "sspr bench") as bar:
         def step(what: str):
+            nonlocal done
             if interruption.requested:
                 raise Stopped
+            if done:
+                bar.update()
+            done += 1
             bar.set_postfix_str(what)
-            bar.update()
 
         try:
             _speed_against_error(ctx, plan, configs, data["results"], step)
@@ -132,7 +136,7 @@ def run(ctx, plan: Plan, command: str, interruption: report.Interruption) -> dic
             _resolution_scaling(ctx, plan, scaling_configs, data["resolution_scaling"], step)
             _cpu_side(ctx, plan, scaling_configs, data["cpu_side"], step)
         except Stopped:
-            data["partial"] = f"interrupted after {bar.n} of {jobs} measurements"
+            data["partial"] = f"stopped after {done} of {jobs} measurements"
     return data
 
 

@@ -167,9 +167,9 @@ def run(ctx, command: str, interruption: report.Interruption) -> dict:
                            command)
     data["results"] = []
     with report.progress(len(CASES), "sspr hardcases") as bar:
-        for case in CASES:
+        for done, case in enumerate(CASES):
             if interruption.requested:
-                data["partial"] = f"interrupted after {bar.n} of {len(CASES)} cases"
+                data["partial"] = f"stopped after {done} of {len(CASES)} cases"
                 break
             renderer = renderer_for(ctx, case)
             data["results"].extend(run_case(renderer, case, encoding) for encoding in ENCODINGS)

@@ -316,7 +316,7 @@ def run(ctx, scene: Scene, start: Params, cameras: list[Camera], plan: Plan, com
 
     data = report.run_data("sspr tune", renderer_info(ctx), timer_for(ctx).clock, command)
     if len(trials) < plan.trials:
-        data["partial"] = f"interrupted after {len(trials)} of {plan.trials} trials"
+        data["partial"] = f"stopped after {len(trials)} of {plan.trials} trials"
     return {
         **data,
         "scene": scene_name(scene.path),

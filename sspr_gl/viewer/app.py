@@ -17,6 +17,7 @@ import numpy as np
 from imgui_bundle import imgui
 
 from .. import resources
+from ..errors import UserError
 from ..frame import Renderer
 from ..gl.readback import read_rgba
 from ..output import write_outputs, write_png
@@ -118,12 +119,17 @@ class Viewer:
         self._last_frame = now
         if self.screenshot_wanted:
             self.screenshot_wanted = False
-            self.save_screenshot(Path(self.screenshot_path))
+            try:
+                self.save_screenshot(Path(self.screenshot_path))
+            except UserError as error:  # the panel's path: shown as its message
+                self.message = str(error)
         return self.canvas.color
 
-    def save_screenshot(self, path: Path):
+    def save_screenshot(self, path: Path, flag: str = "screenshot"):
+        """The canvas as a PNG; `flag` names what gave the path, for a message."""
         pixels = read_rgba(self.canvas.color)
-        write_outputs(path.parent, {path.name: lambda temporary: write_png(temporary, pixels[..., :3])})
+        write_outputs(path.parent, {path.name: lambda temporary: write_png(temporary, pixels[..., :3])},
+                      flag=f"{flag} {path}:")
         self.message = f"wrote {path}"
 
     def _handle_input(self):

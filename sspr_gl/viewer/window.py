@@ -61,7 +61,7 @@ def run(state: ViewerState, size: tuple[int, int], frames: int | None = None,
             glfw.swap_buffers(window)
             drawn += 1
         if screenshot is not None:
-            viewer.save_screenshot(screenshot)
+            viewer.save_screenshot(screenshot, "--screenshot")
     finally:
         imgui.backends.glfw_shutdown()
         viewer.release()

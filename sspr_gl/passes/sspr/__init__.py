@@ -82,5 +82,5 @@ class SSPR:
         if self.targets.layout.encoding == "seed":
             return {"hash": layers[0], "source": decode_sources(layers[0])}
         heights = layers[0].view(np.float32).copy()
-        heights[layers[0] == EMPTY_HASH] = np.inf
+        heights[layers[0] == EMPTY_HASH] = -1.0  # as "source" is -1 there: nothing reached the texel
         return {"height": heights, "source": decode_exact_sources(layers[1])}

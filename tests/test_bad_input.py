@@ -1,0 +1,215 @@
+"""Every bad input the house issue lists, and what a fuzz finds: exit status 2 with one line that
+names the file and key or the flag, no traceback, no numpy warning, nothing written; Ctrl-C
+exits 130 with one line and either nothing written or a report marked partial."""
+
+import json
+import os
+import signal
+import struct
+import zlib
+
+import pytest
+from support import run_in_process, run_sspr
+
+from sspr_gl.scene import primitives
+from sspr_gl.tools import bench, hardcases
+
+SCENE_HEAD = '[camera]\nposition = [0, 1, 5]\ntarget = [0, 0, 0]\n[light]\ndirection = [0, -1, 0]\n'
+
+
+def bomb_png(path, width=20000, height=20000):
+    """A PNG whose header claims width x height pixels and holds none (65 bytes)."""
+    def chunk(kind, data):
+        return struct.pack(">I", len(data)) + kind + data + struct.pack(">I", zlib.crc32(kind + data) & 0xFFFFFFFF)
+    path.write_bytes(b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", struct.pack(">IIBBBBB", width, height, 8, 2, 0, 0, 0))
+                     + chunk(b"IEND", b""))
+    return path
+
+
+def refused(code, stderr, *fragments):
+    """Exit status 2, one line, no traceback, every fragment in the line."""
+    assert code == 2, stderr
+    assert stderr.count("\n") == 1 and "Traceback" not in stderr, stderr
+    for fragment in fragments:
+        assert fragment in stderr, stderr
+
+
+PRIMITIVES = {
+    "cylinder of 1 section": ('shape = "cylinder"\nsections = 1', "sections", "3 .."),
+    "cone of 1 section": ('shape = "cone"\nsections = 1', "sections", "3 .."),
+    "torus of 1 section": ('shape = "torus"\nsections = 1', "sections", "6 .."),
+    "sphere of 12 subdivisions": ('shape = "sphere"\nsubdivisions = 12', "subdivisions = 12", "at most 1,000,000"),
+    "cylinder of 10^8 sections": ('shape = "cylinder"\nsections = 100000000', "sections", "100000000"),
+    "torus past the cap": ('shape = "torus"\nsections = 2000', "sections = 2000", "at most 1,000,000"),
+}
+
+
+@pytest.mark.parametrize("case", PRIMITIVES)
+def test_primitives_are_bounded_before_they_are_built(tmp_path, case):
+    keys, *fragments = PRIMITIVES[case]
+    scene = tmp_path / "shapes.toml"
+    scene.write_text(SCENE_HEAD + f'[[objects]]\nname = "thing"\n{keys}\n')
+    code, stderr = run_in_process(["render", str(scene), "--out", str(tmp_path / "out"), "--size", "32x24"])
+    refused(code, stderr, "shapes.toml", "objects[0] ('thing')", *fragments)
+    assert not (tmp_path / "out").exists()
+
+
+def test_the_triangle_cap_is_what_the_loader_checks():
+    """Every shape's count, computed before building, is the built mesh's."""
+    for name, shape in primitives.SHAPES.items():
+        args = dict(shape.defaults)
+        assert shape.triangles(**args) == len(primitives.build(name, args).faces), name
+
+
+@pytest.mark.parametrize("where", ["scene", "set"])
+def test_an_image_that_claims_to_be_huge_is_refused_by_its_header(tmp_path, where):
+    bomb = bomb_png(tmp_path / "bomb.png")
+    flags = ["--set", f"noise_texture={bomb}"]
+    scene = tmp_path / "noisy.toml"
+    scene.write_text(SCENE_HEAD + '[floor]\nnoise_texture = "bomb.png"\n')
+    argv = ["render", *(flags if where == "set" else [str(scene)]), "--out", str(tmp_path / "out"), "--size", "32x24"]
+    code, stderr = run_in_process(argv)
+    refused(code, stderr, "bomb.png", "noise_texture", *(["noisy.toml", "[floor]"] if where == "scene" else ["--set"]))
+    assert not (tmp_path / "out").exists()
+
+
+def test_an_image_past_the_side_limit_and_a_broken_one_are_refused(tmp_path):
+    large = bomb_png(tmp_path / "large.png", 5000, 16)  # under Pillow's bomb limit, over ours
+    broken = tmp_path / "broken.png"
+    broken.write_bytes(b"\x89PNG\r\n\x1a\nnot a png")
+    for image, fragment in ((large, "5000x16"), (broken, "cannot read")):
+        code, stderr = run_in_process(["render", "--set", f"noise_texture={image}", "--out", str(tmp_path / "out"),
+                                       "--size", "32x24"])
+        refused(code, stderr, "--set noise_texture", fragment)
+
+
+FLAGS = {
+    "negative seed": (["tune", "--seed", "-1", "--trials", "1"], "argument --seed"),
+    "empty out": (["render", "--out", ""], "argument --out: expected a directory"),
+    "tiny fov": (["render", "--fov", "1e-300"], "argument --fov"),
+    "huge coordinate": (["render", "--camera-pos", "1e300,0,0"], "argument --camera-pos: expected three numbers"),
+    "negative size": (["render", "--size", "-5x10"], "argument --size: width and height must be"),
+    "zero budget": (["tune", "--budget-ms", "0"], "argument --budget-ms"),
+}
+
+
+@pytest.mark.parametrize("case", FLAGS)
+def test_bad_flag_values_name_the_flag(tmp_path, case):
+    argv, fragment = FLAGS[case]
+    if "--out" not in argv:
+        argv = [*argv, "--out", str(tmp_path / "out")]
+    code, stderr = run_in_process([*argv, "--size", "32x24"] if "--size" not in argv else argv)
+    refused(code, stderr, fragment)
+    assert not (tmp_path / "out").exists()
+    assert not any(tmp_path.iterdir())
+
+
+def test_negative_numbers_are_taken_as_users_type_them(tmp_path):
+    out = tmp_path / "out"
+    code, stderr = run_in_process(["render", "--out", str(out), "--size", "32x24", "--camera-pos", "-3.1,0.9,2.2",
+                                   "--camera-target", "-0.5,-0.1,0", "--set", "follow_offset=-0.05"])
+    assert code == 0, stderr
+    record = json.loads((out / "render.json").read_text())
+    assert record["camera"]["position"] == [-3.1, 0.9, 2.2] and record["camera"]["target"] == [-0.5, -0.1, 0.0]
+
+
+SCENES = {
+    "floor beyond float32": ("[floor]\nheight = 1e39\n", "[floor] height", "1e+39"),
+    "far plane past the world": ("", "far", None),
+    "near too small for far": ("", "far / near", None),
+    "huge scale": ('[[objects]]\nname = "giant"\nshape = "box"\nscale = 1e30\n', "'giant'", "scale"),
+    "object pushed out": ('[[objects]]\nname = "far_box"\nshape = "box"\nscale = 1e9\nposition = [9e8, 0, 0]\n',
+                          "'far_box'", "reaches"),
+}
+
+
+@pytest.mark.parametrize("case", SCENES)
+def test_values_float32_cannot_hold_are_refused_by_key(tmp_path, case):
+    extra, *fragments = SCENES[case]
+    camera = {"far plane past the world": "far = 1e12\n", "near too small for far": "near = 1e-300\n"}.get(case, "")
+    scene = tmp_path / "big.toml"
+    scene.write_text(SCENE_HEAD.replace("target = [0, 0, 0]\n", "target = [0, 0, 0]\n" + camera) + extra)
+    code, stderr = run_in_process(["render", str(scene), "--out", str(tmp_path / "out"), "--size", "32x24"])
+    refused(code, stderr, "big.toml", *(fragment for fragment in fragments if fragment))
+
+
+def test_a_render_removes_what_an_earlier_run_left_and_it_does_not_write(tmp_path):
+    out = tmp_path / "out"
+    assert run_in_process(["render", "--out", str(out), "--size", "48x32", "--reference", "--dump"])[0] == 0
+    assert {"reference.png", "error.png", "buffers.npz"} <= {p.name for p in out.iterdir()}
+    (out / "notes.txt").write_text("mine")  # not a name render writes: left alone
+    assert run_in_process(["render", "--out", str(out), "--size", "48x32"])[0] == 0
+    assert sorted(p.name for p in out.iterdir()) == ["final.png", "notes.txt", "reflection.png", "render.json"]
+
+
+def test_a_screenshot_path_that_cannot_be_made_names_the_screenshot_flag(tmp_path):
+    code, stderr = run_in_process(["view", "--frames", "1", "--screenshot", "/proc/no/such/s.png"])
+    refused(code, stderr, "--screenshot /proc/no/such/s.png")
+
+
+def ctrl_c_on_call(monkeypatch, module, name, call_number):
+    """Make the call_number-th call of module.name deliver SIGINT to this process, as a
+    terminal's Ctrl-C does, and then carry on."""
+    original = getattr(module, name)
+    calls = []
+
+    def interrupted(*args, **kwargs):
+        calls.append(None)
+        if len(calls) == call_number:
+            os.kill(os.getpid(), signal.SIGINT)
+        return original(*args, **kwargs)
+    monkeypatch.setattr(module, name, interrupted)
+
+
+def test_ctrl_c_in_bench_writes_a_report_marked_partial_and_exits_130(tmp_path, monkeypatch):
+    ctrl_c_on_call(monkeypatch, bench, "time_frames", 3)
+    out = tmp_path / "bench"
+    code, stderr = run_in_process(["bench", "--quick", "--sizes", "32x24", "--scenes", "default", "--runs", "1",
+                                   "--out", str(out)])
+    assert code == 130 and stderr.count("\n") == 1 and "Traceback" not in stderr
+    assert "stopped after 3 of" in stderr and str(out) in stderr
+    assert sorted(p.name for p in out.iterdir()) == sorted(bench.OUTPUTS)
+    data = json.loads((out / "results.json").read_text())
+    assert len(data["results"]) == 3 and data["partial"].startswith("stopped after 3 of")
+    assert (out / "report.md").read_text().count("**Partial: stopped after 3 of") == 1
+
+
+def test_ctrl_c_in_hardcases_writes_a_report_marked_partial(tmp_path, monkeypatch):
+    ctrl_c_on_call(monkeypatch, hardcases, "run_case", 3)  # in the second case's first encoding
+    out = tmp_path / "hard"
+    code, stderr = run_in_process(["hardcases", "--out", str(out)])
+    assert code == 130 and stderr.count("\n") == 1
+    data = json.loads((out / "results.json").read_text())
+    assert data["partial"] == f"stopped after 2 of {len(hardcases.CASES)} cases" and len(data["results"]) == 4
+
+
+def test_ctrl_c_in_a_render_writes_nothing(tmp_path, monkeypatch):
+    from sspr_gl.frame import Renderer
+
+    def interrupted(*args, **kwargs):
+        raise KeyboardInterrupt
+    monkeypatch.setattr(Renderer, "render", interrupted)
+    code, stderr = run_in_process(["render", "--out", str(tmp_path / "out"), "--size", "32x24"])
+    assert code == 130 and stderr == "sspr: interrupted: nothing written\n"
+    assert not (tmp_path / "out").exists()
+
+
+def test_ctrl_c_from_a_terminal_stops_a_bench_subprocess_with_one_line(tmp_path):
+    """The real signal in a real process: the bench stops at its next measurement."""
+    out = tmp_path / "bench"
+    env = {**os.environ, "PYTHONFAULTHANDLER": ""}
+    script = ("import os, signal, threading, sys\n"
+              "from sspr_gl import cli\n"
+              "threading.Timer(4.0, lambda: os.kill(os.getpid(), signal.SIGINT)).start()\n"
+              f"sys.exit(cli.main(['bench', '--quick', '--runs', '2', '--out', {str(out)!r}]))\n")
+    import subprocess
+    import sys
+    done = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True, env=env, timeout=300)
+    assert done.returncode == 130, done.stderr
+    assert done.stderr.count("\n") == 1 and "Traceback" not in done.stderr
+    assert "**Partial: stopped after" in (out / "report.md").read_text()
+
+
+def test_sspr_view_refuses_a_screenshot_without_frames(tmp_path):
+    done = run_sspr("view", "--screenshot", "x.png", cwd=tmp_path)
+    refused(done.returncode, done.stderr, "--screenshot needs --frames")
