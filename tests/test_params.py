@@ -81,6 +81,7 @@ def test_constructing_params_validates():
         Params().replace(noise_intensity=-0.1)
 
 
-def test_readme_parameter_table_is_the_generated_one():
-    readme = (Path(__file__).parent.parent / "README.md").read_text()
-    assert markdown_table() in readme, "README's parameter table is stale: paste the output of `sspr params`"
+def test_reference_parameter_table_is_the_generated_one():
+    reference = (Path(__file__).parent.parent / "docs" / "reference.md").read_text()
+    assert markdown_table() in reference, \
+        "docs/reference.md's parameter table is stale: paste the output of `sspr params`"

@@ -6,7 +6,7 @@ Writes: every layer of targets.projection <- the empty value 0xFFFFFFFF (the pas
 
 glClearTexImage (the image) and glClearBufferData (the storage buffer) fill memory at the
 driver's speed: on llvmpipe about 30 times faster than a compute shader storing the same value
-(0.15 against 5.5 ms at 1024x1024), which made Clear as dear as the bandwidth floor itself.
+(0.15 against 5.5 ms at 1024x1024), which made Clear as dear as the bench's bandwidth baseline itself.
 Being no shader writes, they need no memory barrier before the passes that follow: GL orders
 them before later commands. The previous frame's shader writes reach them through the
 TEXTURE_UPDATE and BUFFER_UPDATE barrier SSPR issues at the end of each frame.
