@@ -42,7 +42,8 @@ from .scene.limits import WORLD_LIMIT
 from .timing import timer_for
 from .tools import bench, hardcases, metrics, report, tune
 
-RENDER_OUTPUTS = ("final.png", "reflection.png", "render.json", "reference.png", "error.png", "buffers.npz")
+RENDER_OUTPUTS = ("final.png", "reflection.png", "render.json", "reference.png", "ceiling.png", "error.png",
+                  "buffers.npz")
 
 
 class Parser(argparse.ArgumentParser):
@@ -170,8 +171,8 @@ def build_parser() -> Parser:
     _add_set(render, "set a parameter (repeatable)")
     render.add_argument("--dump", action="store_true", help="also write buffers.npz (docs/reference.md)")
     render.add_argument("--reference", action="store_true",
-                        help="also render the planar reference: writes reference.png, error.png (FLIP "
-                             "heat map) and the error metrics in render.json")
+                        help="also render the planar reference and the ceiling: writes reference.png, "
+                             "ceiling.png, error.png (FLIP heat map) and the error metrics in render.json")
     _add_gl_backend(render)
     render.set_defaults(run=run_render)
 
@@ -311,9 +312,11 @@ def run_render(args) -> None:
             "reflection.png": lambda path: write_png(path, unpremultiply(frame.reflection)),
         }
         if args.reference:
-            record["metrics"], heat_map, reference = metrics.against_reference(renderer, frame)
-            record["metrics"]["reference"] = "planar reflection at full size"
-            outputs["reference.png"] = lambda path: write_png(path, reference.final)
+            scores, heat_map, truth = metrics.against_reference(renderer, frame)
+            record["metrics"] = {**scores, "definitions": metrics.DEFINITIONS}
+            ceiling = truth.ceilings[scores["ceiling"]["filter"]]
+            outputs["reference.png"] = lambda path: write_png(path, truth.reference.final)
+            outputs["ceiling.png"] = lambda path: write_png(path, ceiling.final)
             outputs["error.png"] = lambda path: write_png(path, heat_map)
     finally:
         ctx.release()

@@ -1,35 +1,59 @@
-"""Accuracy against the ground truth, the planar reference.
+"""Accuracy against the ground truth, the planar reference, and against the ceiling.
 
-Screen-space methods can only show what the main camera sees, so each floor pixel is classed:
+A screen-space method can only show what the main camera saw, so each floor pixel is classed:
 
 - floor: the floor is drawn there (inside its extent, in front of the scene);
-- available: a floor pixel where the world point an ideal mirror shows (from the planar
-  reference's depth) is also visible to the main camera: on screen, and the main depth buffer
-  there holds that same point within AVAILABLE_DEPTH_TOLERANCE.
+- available: a floor pixel where the world point the ideal mirror shows (from the planar
+  reference's depth) is really visible to the main camera: it projects onto the screen, and the
+  point the main depth buffer holds at the pixel it lands in is within AVAILABLE_FOOTPRINTS pixel
+  footprints of it (a footprint: the width one pixel covers at the point's distance). The pixel's
+  centre is up to 0.7 pixels from where the point lands, so on a surface facing the camera the
+  two points are that far apart; one and a half footprints also hold a surface turned up to about
+  60 degrees away, and are far less than the distance between an occluder and what it hides, or
+  between a solid's front and its back (what a lenient tolerance counted as seen).
 
-No screen-space method can be right off the available pixels, so errors are reported on them
-(the algorithm's own error) and on the whole floor (what the user sees). All of it is numpy on
-read-back buffers in OpenGL texel order; the perceptual metrics come from flip-evaluator and
-scikit-image.
+On the available pixels three images are compared with the truth: the method's final image, and
+the ceiling's (tools/ceiling.py: the main colour image read where the mirror's point projects,
+nearest and bilinear; the better is reported), drawn through the same floor pass. The ceiling's
+error there is what no screen-space method can avoid; a method's gap (ceiling PSNR minus its
+PSNR) is its own. The method's error on the available pixels is split into classes:
+
+- holes: the method left the pixel empty (its nearest reflection texel has no alpha);
+- edges: within EDGE_REACH pixels of a step in the truth's reflection (a colour or alpha change
+  of more than EDGE_STEP between neighbours): silhouettes, creases and the sky's border;
+- interior: the rest,
+
+each with its RMSE and its share of the squared error. Errors are also reported over the whole
+floor (what the user sees). All of it is numpy on read-back buffers in OpenGL texel order; the
+perceptual metrics come from flip-evaluator and scikit-image.
 """
 
 from __future__ import annotations
 
 import math
+import weakref
+from dataclasses import dataclass
 
 import flip_evaluator
 import numpy as np
+from scipy import ndimage
 from skimage.metrics import structural_similarity
 
 from ..frame import Frame, Renderer
 from ..gl.depth import BACKGROUND_DEPTH, NEAR_DEPTH
-from ..scene import Floor
-from ..view import mirror_matrix
+from ..params import Params
+from ..scene import Camera, Floor
+from ..view import FrameView, mirror_matrix
+from .ceiling import FILTERS, CeilingReflection
 
-# How far (relative to its distance from the eye) the point the main depth buffer holds may be
-# from the mirror's world point and still count as that point: wide enough for a surface's slope
-# across one pixel, far narrower than the gap between an occluder and what it hides.
-AVAILABLE_DEPTH_TOLERANCE = 0.02
+AVAILABLE_FOOTPRINTS = 1.5
+EDGE_STEP = 0.05
+EDGE_REACH = 2
+ERROR_CLASSES = ("holes", "edges", "interior")
+DEFINITIONS = {"truth": "planar reflection at full size", "available_footprints": AVAILABLE_FOOTPRINTS,
+               "edge_step": EDGE_STEP, "edge_reach_pixels": EDGE_REACH,
+               "ceiling": "the main colour image read where the ideal mirror's point projects, the better of "
+                          "nearest and bilinear", "gap_db": "ceiling PSNR minus the method's, on the available pixels"}
 
 
 def world_from_depth(depth: np.ndarray, clip_from_world: np.ndarray) -> np.ndarray:
@@ -73,21 +97,36 @@ def floor_mask(depth: np.ndarray, clip_from_world: np.ndarray, floor: Floor) -> 
     return inside & (floor_depth >= depth)  # reversed-Z: nearer is larger
 
 
-def available_mask(main_depth: np.ndarray, mirror_depth: np.ndarray, clip_from_world: np.ndarray,
-                   mirror_view_proj: np.ndarray, eye, floor: np.ndarray) -> np.ndarray:
-    """Floor pixels whose mirrored world point is visible to the main camera: it projects onto
-    the screen, and the main depth buffer at that pixel holds the same point (within the
-    tolerance, relative to its distance from the eye)."""
+def available_mask(main_depth: np.ndarray, mirror_depth: np.ndarray, view: FrameView,
+                   mirror_plane_y: float, floor: np.ndarray) -> np.ndarray:
+    """Floor pixels whose mirrored world point the main camera really sees (see the module's
+    docstring): on screen, and the point the main depth buffer holds at the pixel it lands in
+    within AVAILABLE_FOOTPRINTS footprints of it."""
     height, width = main_depth.shape
-    points = world_from_depth(mirror_depth, mirror_view_proj)  # the real points the mirror shows
+    clip_from_world = view.clip_from_world
+    points = world_from_depth(mirror_depth, clip_from_world @ mirror_matrix(mirror_plane_y))
     uv, _, w = to_depth(points, clip_from_world)
     on_screen = floor & (mirror_depth > BACKGROUND_DEPTH) & (w > 0) & np.all((uv >= 0) & (uv < 1), axis=-1)
     column = np.clip((uv[..., 0] * width).astype(int), 0, width - 1)
     row = np.clip((uv[..., 1] * height).astype(int), 0, height - 1)
     seen = world_from_depth(main_depth, clip_from_world)[row, column]
+    distance = np.linalg.norm(points - np.asarray(view.camera.position), axis=-1)
+    footprint = 2.0 * distance / (view.clip_from_eye[1, 1] * height)  # clip_from_eye[1, 1] = 1 / tan(fov_y / 2)
     gap = np.linalg.norm(seen - points, axis=-1)
-    distance = np.linalg.norm(points - np.asarray(eye), axis=-1)
-    return on_screen & (main_depth[row, column] > BACKGROUND_DEPTH) & (gap <= AVAILABLE_DEPTH_TOLERANCE * distance)
+    return on_screen & (main_depth[row, column] > BACKGROUND_DEPTH) & (gap <= AVAILABLE_FOOTPRINTS * footprint)
+
+
+def edge_mask(truth_reflection: np.ndarray) -> np.ndarray:
+    """Pixels within EDGE_REACH of a step in the truth's reflection: a change of more than
+    EDGE_STEP in any channel, alpha included, between horizontal or vertical neighbours."""
+    step = np.zeros(truth_reflection.shape[:2], bool)
+    across = np.abs(np.diff(truth_reflection, axis=1)).max(axis=-1) > EDGE_STEP
+    along = np.abs(np.diff(truth_reflection, axis=0)).max(axis=-1) > EDGE_STEP
+    step[:, 1:] |= across
+    step[:, :-1] |= across
+    step[1:] |= along
+    step[:-1] |= along
+    return ndimage.binary_dilation(step, np.ones((2 * EDGE_REACH + 1,) * 2, bool)) if step.any() else step
 
 
 def filled_mask(reflection: np.ndarray, size: tuple[int, int]) -> np.ndarray:
@@ -140,35 +179,98 @@ def ssim(test: np.ndarray, reference: np.ndarray) -> float | None:
     return float(structural_similarity(reference[..., :3], test[..., :3], channel_axis=-1, data_range=1.0))
 
 
-def evaluate(frame: Frame, reference: Frame, floor: Floor) -> tuple[dict, np.ndarray]:
-    """Every metric of a method's frame against the planar reference's frame of the same view
-    (both rendered with dump=True). Returns the metrics and the FLIP heat map."""
-    buffers = frame.buffers
-    clip_from_world = frame.view.clip_from_world
-    main_depth = buffers["depth"]
-    height, width = main_depth.shape
-    floor_pixels = floor_mask(main_depth, clip_from_world, floor)
-    # The mirror depth is the reference's, so it unprojects through the reference's plane (sspr
-    # tune measures frames whose follow_offset differs from the reference's).
-    available = available_mask(main_depth, reference.buffers["mirror_depth"], clip_from_world,
-                               clip_from_world @ mirror_matrix(reference.view.plane_y), frame.view.camera.position,
-                               floor_pixels)
-    filled = filled_mask(buffers["reflection"], (width, height))
-    rmse_available, psnr_available = rmse_psnr(frame.final, reference.final, available)
-    rmse_floor, psnr_floor = rmse_psnr(frame.final, reference.final, floor_pixels)
+@dataclass
+class Truth:
+    """What every method's frame of one view is measured against: the planar reference, the
+    ceiling in each filter, and the masks (see the module's docstring)."""
+    reference: Frame
+    ceilings: dict[str, Frame]
+    floor: np.ndarray
+    available: np.ndarray
+    edges: np.ndarray
+
+    @classmethod
+    def of(cls, renderer: Renderer, size: tuple[int, int], params: Params, camera: Camera | None = None) -> Truth:
+        """The truth of a view drawn with `params` (its plane and floor look; the method is the
+        planar reference's)."""
+        truth_params = params.replace(method="planar")
+        reference = renderer.render(size, truth_params, camera, dump=True)
+        ceilings = {name: renderer.render(size, truth_params, camera, method=_ceiling(renderer, name))
+                    for name in FILTERS}
+        depth = reference.buffers["depth"]
+        floor = floor_mask(depth, reference.view.clip_from_world, renderer.scene.floor)
+        available = available_mask(depth, reference.buffers["mirror_depth"], reference.view,
+                                   reference.view.plane_y, floor)
+        return cls(reference, ceilings, floor, available, edge_mask(reference.reflection))
+
+
+_CEILINGS: weakref.WeakKeyDictionary[Renderer, dict[str, CeilingReflection]] = weakref.WeakKeyDictionary()
+
+
+def _ceiling(renderer: Renderer, filter: str) -> CeilingReflection:
+    """The ceiling in `filter` for this renderer's scene, made on first use and kept while the
+    renderer lives (its shader and targets are made once, as a method's are)."""
+    ceilings = _CEILINGS.setdefault(renderer, {})
+    if filter not in ceilings:
+        ceilings[filter] = CeilingReflection(renderer.ctx, renderer.scene_pass, filter)
+    return ceilings[filter]
+
+
+def error_classes(frame: Frame, truth: Truth, filled: np.ndarray) -> dict:
+    """RMSE and share of the squared error of each error class on the available pixels."""
+    squared = np.mean((frame.final[..., :3].astype(np.float64) - truth.reference.final[..., :3]) ** 2, axis=-1)
+    available = truth.available
+    masks = {"holes": available & ~filled, "edges": available & filled & truth.edges,
+             "interior": available & filled & ~truth.edges}
+    total = float(squared[available].sum())
+    return {name: {"pixels": int(mask.sum()),
+                   "rmse": math.sqrt(float(squared[mask].mean())) if mask.any() else None,
+                   "share": float(squared[mask].sum()) / total if total > 0 else None}
+            for name, mask in masks.items()}
+
+
+def ceiling_scores(truth: Truth) -> dict:
+    """The ceiling's PSNR on the available pixels in each filter, and the better one."""
+    by_filter = {}
+    for name, ceiling in truth.ceilings.items():
+        rmse, psnr = rmse_psnr(ceiling.final, truth.reference.final, truth.available)
+        filled = ceiling.reflection[..., 3] > 0
+        by_filter[name] = {"rmse_available": rmse, "psnr_available": psnr,
+                           "classes": error_classes(ceiling, truth, filled)}
+    best = max(by_filter, key=lambda name: math.inf if by_filter[name]["psnr_available"] is None
+               else by_filter[name]["psnr_available"])
+    return {"filter": best, **by_filter[best], "by_filter": by_filter}
+
+
+def gap_db(method_psnr: float | None, ceiling_psnr: float | None) -> float | None:
+    """How far under the ceiling a method is, in dB (None where either is exact or unmeasured)."""
+    return None if method_psnr is None or ceiling_psnr is None else ceiling_psnr - method_psnr
+
+
+def evaluate(frame: Frame, truth: Truth) -> tuple[dict, np.ndarray]:
+    """Every metric of a method's frame (rendered with dump=True) against the truth of its view.
+    Returns the metrics and the FLIP heat map."""
+    height, width = frame.final.shape[:2]
+    reference = truth.reference
+    filled = filled_mask(frame.buffers["reflection"], (width, height))
+    rmse_available, psnr_available = rmse_psnr(frame.final, reference.final, truth.available)
+    rmse_floor, psnr_floor = rmse_psnr(frame.final, reference.final, truth.floor)
+    ceiling = ceiling_scores(truth)
     flip_mean, heat_map = flip(frame.final, reference.final)
     metrics = {
-        **coverage(filled, available, floor_pixels),
+        **coverage(filled, truth.available, truth.floor),
         "rmse_available": rmse_available, "psnr_available": psnr_available,
+        "ceiling": ceiling, "gap_db": gap_db(psnr_available, ceiling["psnr_available"]),
+        "classes": error_classes(frame, truth, filled),
         "rmse_floor": rmse_floor, "psnr_floor": psnr_floor,
         "flip": flip_mean, "ssim": ssim(frame.final, reference.final),
     }
     return metrics, heat_map
 
 
-def against_reference(renderer: Renderer, frame: Frame) -> tuple[dict, np.ndarray, Frame]:
-    """Render the planar reference of `frame`'s view and measure `frame` against it."""
-    reference = renderer.render(frame.view.size, frame.params.replace(method="planar"), frame.view.camera,
-                                dump=True)
-    metrics, heat_map = evaluate(frame, reference, renderer.scene.floor)
-    return metrics, heat_map, reference
+def against_reference(renderer: Renderer, frame: Frame, truth: Truth | None = None) -> tuple[dict, np.ndarray, Truth]:
+    """Measure `frame` against the truth of its view (made here unless given, with the frame's
+    own parameters: the same plane and floor look)."""
+    truth = truth or Truth.of(renderer, frame.view.size, frame.params, frame.view.camera)
+    metrics, heat_map = evaluate(frame, truth)
+    return metrics, heat_map, truth
