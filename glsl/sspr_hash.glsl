@@ -1,8 +1,10 @@
 // What the projection buffer holds, in each encoding (ENCODING_EXACT is 0 or 1).
 //
-// seed: layer 0 holds the seed's hash, source y (12 bits) | source x (12 bits) | fade (8 bits).
-//   Source rows count from the bottom (OpenGL order), so for an upright camera the smallest hash
-//   at a texel is the source nearest the plane: the one a mirror shows in front.
+// seed: layer 0 holds the seed's hash of the source, y (12 bits) above x (12 bits), with the low
+//   8 bits zero: source rows count from the bottom (OpenGL order), so for an upright camera the
+//   smallest hash at a texel is the source nearest the plane, the one a mirror shows in front.
+//   (The seed's listing keeps the source's fade in those 8 bits; here Resolve finds the fade from
+//   the source's position, as the exact encoding must, so the hash orders by position alone.)
 // exact: layer 0 holds the height above the plane of the nearest source, as float bits (for
 //   non-negative floats the bit patterns sort as the numbers do, so a uint min is a float min),
 //   and layer 1 the source that has that height, x (16 bits) | y (16 bits) << 16. Along every
@@ -10,16 +12,12 @@
 //   whatever the camera's roll or pitch.
 const uint EMPTY_HASH = 0xFFFFFFFFu;  // the clear value; an atomic min keeps anything below it
 
-uint encode_hash(ivec2 source, float fade) {
-    return (uint(source.y) << 20) | (uint(source.x) << 8) | uint(round(clamp(fade, 0.0, 1.0) * 255.0));
+uint encode_hash(ivec2 source) {
+    return (uint(source.y) << 20) | (uint(source.x) << 8);
 }
 
 ivec2 hash_source(uint hash) {
     return ivec2((hash >> 8) & 0xFFFu, hash >> 20);
-}
-
-float hash_fade(uint hash) {
-    return float(hash & 0xFFu) / 255.0;
 }
 
 uint encode_source(ivec2 source) {

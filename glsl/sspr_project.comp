@@ -1,31 +1,36 @@
 #version 430
 // SSPR Project (the seed's DrawProjectBuffer): one invocation per RT texel, the *source*. Mirrors
-// the world point under it about the plane and writes its key, by atomic min, into the 2x2
-// texels around the mirror image: the seed's hash, or (exact) its height above the plane.
+// the world point under it about the plane and writes its key, by atomic min, into every target
+// texel its quadrilateral covers (sspr_mirror.glsl): the seed's hash, or (exact) its height above
+// the plane. Where several sources cover one texel the lowest key wins: the one nearest the plane,
+// which a mirror shows in front.
 layout(local_size_x = GROUP_SIZE, local_size_y = GROUP_SIZE) in;
 #include "sspr_hash.glsl"
 #include "sspr_projection.glsl"
 #include "sspr_mirror.glsl"
-#include "sspr_fade.glsl"
 
 void main() {
     ivec2 source = ivec2(gl_GlobalInvocationID.xy);
     if (any(greaterThanEqual(source, rt_size))) return;
     float height;
-    ivec2 corner;
-    if (!mirror_footprint(source, rt_size, height, corner)) return;
+    vec2 corners[4];
+    if (!mirror_footprint(source, rt_size, height, corners)) return;
 
 #if ENCODING_EXACT
     uint key = floatBitsToUint(height);
 #else
-    uint key = encode_hash(source, source_fade(source, rt_size));
+    uint key = encode_hash(source);
 #endif
-    for (int y = 0; y < 2; ++y) {
-        for (int x = 0; x < 2; ++x) {
-            ivec2 texel = clamp(corner + ivec2(x, y), ivec2(0), rt_size - 1);
+    ivec2 first, last;
+    cover_bounds(corners, rt_size, first, last);
+    for (int y = first.y; y <= last.y; ++y) {
+        for (int x = first.x; x <= last.x; ++x) {
+            ivec2 texel = ivec2(x, y);
             // Values only fall, so a load that already shows a key as low proves the atomic
-            // would change nothing, however stale it is; neighbouring sources share most texels.
-            if (projection_load(texel, 0) > key) projection_min(texel, 0, key);
+            // would change nothing, however stale it is.
+            if (covers(corners, vec2(texel) + 0.5) && projection_load(texel, 0) > key) {
+                projection_min(texel, 0, key);
+            }
         }
     }
 }

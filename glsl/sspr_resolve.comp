@@ -1,7 +1,7 @@
 #version 430
 // SSPR Resolve (the seed's GetReflect): decode each texel's winning source and fetch its colour.
-// The reflection is premultiplied by the fade, so that bilinear upsampling in the floor pass
-// does not bleed black from empty texels.
+// The reflection is premultiplied by the source's fade, so that bilinear upsampling in the floor
+// pass does not bleed black from empty texels.
 layout(local_size_x = GROUP_SIZE, local_size_y = GROUP_SIZE) in;
 #include "sspr_hash.glsl"
 #include "sspr_projection.glsl"
@@ -16,14 +16,33 @@ void main() {
 
     // The winner's layer is the last one: the hash itself (seed), or the picked source (exact).
     uint winner = projection_load(texel, PROJECTION_LAYERS - 1);
-    if (winner == EMPTY_HASH) return;  // nothing projected here: keeps Clear's transparent black
+    if (winner == EMPTY_HASH) {
+        // A crack: no quadrilateral's border quite reached this centre, but the texels on both
+        // sides of it, along some direction, are filled. It takes the nearer of the two (the lower
+        // key). Texels at the border of a reflection have no pair and stay empty.
+        const ivec2 pairs[4] = ivec2[4](ivec2(1, 0), ivec2(0, 1), ivec2(1, 1), ivec2(1, -1));
+        uint best = EMPTY_HASH;
+        for (int i = 0; i < 4; ++i) {
+            ivec2 a = clamp(texel + pairs[i], ivec2(0), rt_size - 1), b = clamp(texel - pairs[i], ivec2(0), rt_size - 1);
+            uint key_a = projection_load(a, 0), key_b = projection_load(b, 0);
+            if (key_a != EMPTY_HASH && key_b != EMPTY_HASH) {
+#if CRACK_FARTHER
+                uint pick = max(key_a, key_b);
+                if (best == EMPTY_HASH || pick > best) { best = pick; winner = projection_load(key_a == pick ? a : b, PROJECTION_LAYERS - 1); }
+#else
+                uint pick = min(key_a, key_b);
+                if (pick < best) { best = pick; winner = projection_load(key_a == pick ? a : b, PROJECTION_LAYERS - 1); }
+#endif
+            }
+        }
+        if (winner == EMPTY_HASH) return;  // nothing projected here: keeps Clear's transparent black
+    }
 #if ENCODING_EXACT
     ivec2 source = decode_source(winner);
-    float fade = source_fade(source, rt_size);
 #else
     ivec2 source = hash_source(winner);
-    float fade = hash_fade(winner);
 #endif
+    float fade = source_fade(source, rt_size);
 
     // Sampling the source RT texel's centre bilinearly averages the full-size texels it covers
     // (exactly 2x2 at RTScale 2), which tames the flicker of low RT scales.

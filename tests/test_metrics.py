@@ -10,7 +10,6 @@ from scipy import ndimage
 from sspr_gl.frame import Renderer
 from sspr_gl.scene import load_scene
 from sspr_gl.tools import metrics
-from sspr_gl.view import mirror_matrix
 
 
 def test_rmse_and_psnr_are_exact():
@@ -144,8 +143,8 @@ def test_availability_matches_a_ray_caster_on_occluded_and_off_screen_regions(ct
 
     clip_from_world = frame.view.clip_from_world
     floor = metrics.floor_mask(frame.buffers["depth"], clip_from_world, scene.floor)
-    available = metrics.available_mask(frame.buffers["depth"], reference.buffers["mirror_depth"], clip_from_world,
-                                       clip_from_world @ mirror_matrix(0.0), scene.camera.position, floor)
+    available = metrics.available_mask(frame.buffers["depth"], reference.buffers["mirror_depth"], frame.view, 0.0,
+                                       floor)
     for computed, truth in ((floor, floor_truth), (available, available_truth)):
         boundary = ndimage.binary_dilation(truth, np.ones((3, 3), bool)) & \
             ~ndimage.binary_erosion(truth, np.ones((3, 3), bool))

@@ -145,6 +145,7 @@ def _speed_against_error(ctx, plan: Plan, configs, rows: list, step) -> None:
     for scene_name in plan.scenes:
         renderer = Renderer(ctx, load_scene(scene_name))
         for size in plan.sizes:
+            truth = None  # every configuration changes only how the reflection is made, not the truth
             for config in configs:
                 step(f"{scene_name} {size[0]}x{size[1]} {config['label']}")
                 params = renderer.scene.params.replace(method=config["method"], **config["settings"])
@@ -153,7 +154,7 @@ def _speed_against_error(ctx, plan: Plan, configs, rows: list, step) -> None:
                           if config["method"] == "sspr" else None)
                 times = time_frames(renderer, size, params, plan.warmup, plan.runs, beside=beside)
                 frame = renderer.render(size, params, dump=True)
-                scores, _, _ = metrics.against_reference(renderer, frame)
+                scores, _, truth = metrics.against_reference(renderer, frame, truth)
                 rows.append({"scene": scene_name, "size": list(size), **config, **times,
                              "rt_size": list(frame.reflection_size), "metrics": scores,
                              "memory": memory_of(renderer, config["method"])})

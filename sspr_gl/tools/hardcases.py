@@ -149,12 +149,12 @@ def run_case(renderer: Renderer, case: Case, encoding: str) -> dict:
         frame = renderer.render(case.size, params, case.camera, dump=True)
     except UserError as refusal:  # the seed's hash cannot address the RT: it says so
         return {"case": case.name, "encoding": encoding, "size": list(case.size), "refused": str(refusal)}
-    scores, _, reference = metrics.against_reference(renderer, frame)
+    scores, _, truth = metrics.against_reference(renderer, frame)
     finite = bool(np.isfinite(frame.final).all() and np.isfinite(frame.reflection).all())
     return {"case": case.name, "encoding": encoding, "size": list(case.size),
             "rt_size": list(frame.reflection_size), "finite": finite,
             "reflected_texels": int((frame.reflection[..., 3] > 0).sum()),
-            "reference_texels": int((reference.reflection[..., 3] > 0).sum()), **scores}
+            "reference_texels": int((truth.reference.reflection[..., 3] > 0).sum()), **scores}
 
 
 def renderer_for(ctx, case: Case) -> Renderer:

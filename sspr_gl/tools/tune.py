@@ -58,7 +58,7 @@ import optuna
 from matplotlib.figure import Figure
 
 from ..errors import Interrupted, UserError
-from ..frame import Frame, Renderer
+from ..frame import Renderer
 from ..gl.context import renderer_info
 from ..params import SPECS, Params, Spec
 from ..preset import preset_toml
@@ -162,8 +162,7 @@ def read_camera_file(path: Path, scene: Scene) -> list[Camera]:
 class TuningCamera:
     """One tuning camera and what every trial is measured against there."""
     camera: Camera
-    truth: Frame           # the planar reference, with its buffers
-    floor: np.ndarray      # the floor mask: the pixels the error is taken over
+    truth: metrics.Truth   # the planar reference, the ceiling and the masks (the floor: what the error is over)
 
 
 class Objective:
@@ -180,11 +179,10 @@ class Objective:
         truth_params = start.replace(method="planar", follow_target=None, follow_offset=0.0)
         self.views = []
         for index, camera in enumerate(cameras):
-            truth = renderer.render(size, truth_params, camera, dump=True)
-            floor = metrics.floor_mask(truth.buffers["depth"], truth.view.clip_from_world, renderer.scene.floor)
-            if not floor.any():
+            truth = metrics.Truth.of(renderer, size, truth_params, camera)
+            if not truth.floor.any():
                 raise UserError(f"camera {index} (position {camera.position}) sees no floor")
-            self.views.append(TuningCamera(camera, truth, floor))
+            self.views.append(TuningCamera(camera, truth))
         self.costs: dict[tuple, list[float]] = {}  # choice values -> reflection ms per camera
         self.scene_pass_ms: float | None = None
         self.budget_ms: float | None = None
@@ -236,7 +234,7 @@ class Objective:
         errors = []
         for view in self.views:
             frame = self.renderer.render(self.size, params, view.camera)
-            error, _ = metrics.rmse_psnr(frame.final, view.truth.final, view.floor)
+            error, _ = metrics.rmse_psnr(frame.final, view.truth.reference.final, view.truth.floor)
             errors.append(error)
         return errors
 
@@ -257,7 +255,7 @@ class Objective:
         rows = []
         for index, view in enumerate(self.views):
             frame = self.renderer.render(self.size, params, view.camera, dump=True)
-            scores, _ = metrics.evaluate(frame, view.truth, self.renderer.scene.floor)
+            scores, _ = metrics.evaluate(frame, view.truth)
             rows.append({**scores, "reflection_ms": self.costs[self.choices_of(params)][index]})
         return rows
 

@@ -58,7 +58,7 @@ class SSPR:
         with timer.measure("sspr_clear"):
             self.clear.run(self.targets)
         if view.sees_mirror:
-            uniforms = mirror_uniforms(view, params)
+            uniforms = mirror_uniforms(view, params, layout.size)
             with timer.measure("sspr_project"):
                 self.project.run(frame, self.targets, uniforms)
             if layout.encoding == "exact":

@@ -11,4 +11,3 @@ from .project import ProjectPass
 class PickPass(ProjectPass):
     """Runs over the same sources with the same inputs as Project; only its shader differs."""
     shader_file = "sspr_pick.comp"
-    reads_fade = {"exact": False}

@@ -1,9 +1,10 @@
 """SSPR Resolve, the seed's GetReflect (glsl/sspr_resolve.comp).
 
 Reads: the winner layer of targets.projection (the hash, or the exact encoding's picked source);
-       the full-size scene colour; the fade widths (the exact encoding finds the fade here).
-Writes: targets.reflection, premultiplied RGBA: the winning source's colour times its fade, and
-        alpha = fade. Texels no source reached keep Clear's (0, 0, 0, 0).
+       the full-size scene colour; the fade widths.
+Writes: targets.reflection, premultiplied RGBA: the winning source's colour times its fade (found
+        from the source's position), and alpha = fade. Texels no source reached keep Clear's
+        (0, 0, 0, 0).
 """
 
 import moderngl
@@ -13,7 +14,6 @@ from ...gl.uniforms import set_uniforms
 from ...params import Params
 from ..compute import ShaderVariants, dispatch
 from ..targets import FrameTargets
-from .project import FADE_UNIFORMS
 from .targets import SSPRTargets
 
 
@@ -24,8 +24,7 @@ class ResolvePass:
     def run(self, frame: FrameTargets, targets: SSPRTargets, params: Params):
         shader = self.shaders(targets.layout.defines())
         set_uniforms(shader, {"rt_size": targets.size, "fade_vertical": params.fade_vertical,
-                              "fade_horizontal": params.fade_horizontal},
-                     optional=FADE_UNIFORMS if targets.layout.encoding == "seed" else frozenset())
+                              "fade_horizontal": params.fade_horizontal})
         frame.color.use(TextureUnit.SCENE_COLOR)
         targets.bind_projection()
         targets.reflection.bind_to_image(ImageUnit.OUTPUT, read=False, write=True)

@@ -30,8 +30,10 @@ class Layout:
         return 2 if self.encoding == "exact" else 1
 
     def defines(self) -> dict[str, int]:
+        import os
         return {"ENCODING_EXACT": int(self.encoding == "exact"),
-                "PROJECTION_SSBO": int(self.storage == "ssbo")}
+                "PROJECTION_SSBO": int(self.storage == "ssbo"), "CRACK_FARTHER": int(os.environ.get("CRACK_FARTHER", "0")),
+                "SILHOUETTE_EXTENT": float(os.environ.get("SILHOUETTE_EXTENT", "0.5"))}
 
     @property
     def variant(self) -> tuple[str, str]:
