@@ -141,6 +141,7 @@ vec2 shared_corner(Neighbour p00, Neighbour p10, Neighbour p01, Neighbour p11, o
 // camera or off the screen. Else its height and the corners of the quadrilateral it covers, in
 // target texels, in the order (-,-), (+,-), (+,+), (-,+) of source x and y.
 bool mirror_footprint(ivec2 source, ivec2 rt_size, out float height, out vec2 corners[4]) {
+    if (any(greaterThanEqual(source, rt_size))) return false;
     float depth;
     vec2 uv = source_uv(source, rt_size, depth);
     vec2 centre;
@@ -159,10 +160,14 @@ bool mirror_footprint(ivec2 source, ivec2 rt_size, out float height, out vec2 co
     }
     Neighbour self = around[1][1];
     // For the corners the surface does not run through, the image's step per source texel along
-    // each axis: from both neighbours where both continue the surface alike, else from the one
-    // that does (the other side is a silhouette or a crease), else that of a flat patch facing the
-    // camera at the source's depth.
-    vec2 step_along[2];
+    // each axis: the mean of the two one-sided steps where the surface continues alike on both
+    // sides, else one of them. A side does not count where the depth steps unlike the other side
+    // (a silhouette or a crease there), and where the image folds back (the mirror's own
+    // silhouette of a curved surface: what lies beyond turns away from the mirror) only the side
+    // the surface faces the mirror on does. Where the surface continues on neither side, the step
+    // of a flat patch facing the camera at the source's depth.
+    vec2 steps[2][3];  // [axis][0: both sides, 1: plus side, 2: minus side]
+    bool usable[2][3];
     for (int axis = 0; axis < 2; ++axis) {
         Neighbour minus = axis == 0 ? around[0][1] : around[1][0];
         Neighbour plus = axis == 0 ? around[2][1] : around[1][2];
@@ -172,15 +177,30 @@ bool mirror_footprint(ivec2 source, ivec2 rt_size, out float height, out vec2 co
             m = abs(gm) <= abs(gp);
             p = !m;
         }
-        if (m || p) {
-            step_along[axis] = p && m ? 0.5 * (plus.target - minus.target)
-                                      : (p ? plus.target - centre : centre - minus.target);
-        } else {
+        steps[axis][1] = plus.target - centre;
+        steps[axis][2] = centre - minus.target;
+        steps[axis][0] = 0.5 * (steps[axis][1] + steps[axis][2]);
+        usable[axis][1] = p;
+        usable[axis][2] = m;
+        usable[axis][0] = p && m && dot(steps[axis][1], steps[axis][2]) > 0.0;
+        if (!(m || p)) {
             vec2 offset = axis == 0 ? vec2(1.0 / float(rt_size.x), 0.0) : vec2(0.0, 1.0 / float(rt_size.y));
             vec2 moved;
             float moved_height;
-            step_along[axis] = mirror_image(uv + offset, depth, rt_size, moved, moved_height) ? moved - centre
-                                                                                              : vec2(0.0);
+            steps[axis][0] = mirror_image(uv + offset, depth, rt_size, moved, moved_height) ? moved - centre : vec2(0.0);
+            usable[axis][0] = true;
+        }
+    }
+    vec2 step_along[2] = vec2[2](vec2(0.0), vec2(0.0));
+    bool chosen = false;
+    for (int i = 0; i < 3 && !chosen; ++i) {
+        for (int j = 0; j < 3 && !chosen; ++j) {
+            // Facing the mirror: the steps span a parallelogram of negative area (see signed_area).
+            if (usable[0][i] && usable[1][j] && steps[0][i].x * steps[1][j].y - steps[0][i].y * steps[1][j].x < 0.0) {
+                step_along[0] = steps[0][i];
+                step_along[1] = steps[1][j];
+                chosen = true;
+            }
         }
     }
     const ivec2 corner_sides[4] = ivec2[4](ivec2(-1, -1), ivec2(1, -1), ivec2(1, 1), ivec2(-1, 1));
@@ -192,8 +212,7 @@ bool mirror_footprint(ivec2 source, ivec2 rt_size, out float height, out vec2 co
         bvec4 member;
         vec2 corner = shared_corner(around[x0][y0], around[x0 + 1][y0], around[x0][y0 + 1], around[x0 + 1][y0 + 1],
                                     member);
-        corners[c] = member[self_index] ? corner
-                                        : centre + SILHOUETTE_EXTENT * (float(s.x) * step_along[0] + float(s.y) * step_along[1]);
+        corners[c] = member[self_index] ? corner : centre + 0.5 * (float(s.x) * step_along[0] + float(s.y) * step_along[1]);
     }
     // A surface turned away from the mirror (or edge-on to it) is behind what the mirror shows.
     if (signed_area(corners[0], corners[1], corners[2], corners[3]) >= 0.0) return false;

@@ -11,7 +11,6 @@ layout(local_size_x = GROUP_SIZE, local_size_y = GROUP_SIZE) in;
 
 void main() {
     ivec2 source = ivec2(gl_GlobalInvocationID.xy);
-    if (any(greaterThanEqual(source, rt_size))) return;
     float height;
     vec2 corners[4];
     if (!mirror_footprint(source, rt_size, height, corners)) return;

@@ -32,8 +32,7 @@ class Layout:
     def defines(self) -> dict[str, int]:
         import os
         return {"ENCODING_EXACT": int(self.encoding == "exact"),
-                "PROJECTION_SSBO": int(self.storage == "ssbo"), "CRACK_FARTHER": int(os.environ.get("CRACK_FARTHER", "0")),
-                "SILHOUETTE_EXTENT": float(os.environ.get("SILHOUETTE_EXTENT", "0.5"))}
+                "PROJECTION_SSBO": int(self.storage == "ssbo"), "CRACK_FARTHER": int(os.environ.get("CRACK_FARTHER", "0"))}
 
     @property
     def variant(self) -> tuple[str, str]:
