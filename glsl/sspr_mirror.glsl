@@ -18,6 +18,9 @@
 // the mapping of a flat, camera-facing patch where it continues on neither. Reading the colour of
 // the covering source is then reading the main image where the exact inverse mapping lands, to the
 // texel: what the metrics' ceiling does.
+//
+// The code keeps the 3x3 neighbourhood in named variables, not arrays: a compiler may put an
+// array that loops index in memory, which costs a software rasterizer more than all the math.
 #include "screen.glsl"
 
 layout(binding = TEXTURE_SCENE_DEPTH) uniform sampler2D scene_depth;  // full size
@@ -41,203 +44,230 @@ const float MAX_IMAGE_STEP = 12.0;
 // The most target texels a source's quadrilateral may span on each axis.
 const int MAX_COVER = 16;
 
-// The source's point, as the mirror sees it: false for background or an image behind the camera.
-// Else its height above the plane, its depth and where its image lands in target texels (texel
-// i's centre at i + 0.5), LR stretch included.
-bool mirror_image(vec2 source_uv, float depth, ivec2 rt_size, out vec2 target, out float height) {
-    if (is_background(depth)) return false;
-    vec4 ndc_point = ndc_from_depth(source_uv, depth);
-    height = dot(relative_y_from_ndc, ndc_point) / dot(relative_w_from_ndc, ndc_point) + camera_height;
-    vec4 clip = mirror_clip_from_ndc * ndc_point;
-    if (clip.w <= 0.0) return false;
+// Where a point whose mirror image has clip coordinates `clip` and that stands `height` above the
+// plane lands, in target texels (texel i's centre at i + 0.5), LR stretch included.
+vec2 stretched_target(vec4 clip, float height, ivec2 rt_size) {
     vec2 ndc = clip.xy / clip.w;
     // Screen LR stretch (after the Unity URP SSPR): perspective leaves the reflection narrower
     // than the screen near the left and right edges; push it outwards there, more for sources
     // high above the plane and for a camera looking down.
-    float beyond_threshold = clamp(abs(ndc.x) - lr_stretch_threshold, 0.0, 1.0);
-    ndc.x *= 1.0 + max(height, 0.0) * max(-camera_forward_y, 0.0) * beyond_threshold * lr_stretch_intensity;
-    target = (ndc * 0.5 + 0.5) * vec2(rt_size);
-    return true;
+    if (lr_stretch_intensity > 0.0) {
+        float beyond_threshold = clamp(abs(ndc.x) - lr_stretch_threshold, 0.0, 1.0);
+        ndc.x *= 1.0 + max(height, 0.0) * max(-camera_forward_y, 0.0) * beyond_threshold * lr_stretch_intensity;
+    }
+    return (ndc * 0.5 + 0.5) * vec2(rt_size);
 }
 
-// The uv and depth of the full-size depth texel a source texel stands for.
-vec2 source_uv(ivec2 source, ivec2 rt_size, out float depth) {
-    ivec2 full_size = textureSize(scene_depth, 0);
-    ivec2 depth_texel = full_texel_under(source, rt_size, full_size);
-    depth = texelFetch(scene_depth, depth_texel, 0).r;
-    return (vec2(depth_texel) + 0.5) / vec2(full_size);
+float height_above_plane(vec4 ndc_point) {
+    return dot(relative_y_from_ndc, ndc_point) / dot(relative_w_from_ndc, ndc_point) + camera_height;
 }
 
-struct Neighbour {
-    bool valid;     // geometry, with an image in front of the camera
-    float depth;
-    vec2 target;
-};
-
-Neighbour neighbour_image(ivec2 source, ivec2 rt_size) {
-    Neighbour n;
-    n.valid = false;
-    n.depth = 0.0;
-    n.target = vec2(0.0);
-    if (any(lessThan(source, ivec2(0))) || any(greaterThanEqual(source, rt_size))) return n;
-    float height;
-    vec2 uv = source_uv(source, rt_size, n.depth);
-    n.valid = mirror_image(uv, n.depth, rt_size, n.target, height);
-    return n;
+// A neighbour's image: (target x, target y, depth, 1) where it is geometry with an image in front
+// of the camera, else (0, 0, depth, 0). `column` and `row` are the parts of the mirror's matrix
+// product its column and its row of the 3x3 share.
+vec4 neighbour_image(vec4 column, vec4 row, float ndc_x, float ndc_y, float fetched, bool inside, ivec2 rt_size) {
+    float depth = inside ? fetched : 0.0;
+    if (is_background(depth)) return vec4(0.0);
+    vec4 clip = column + row + mirror_clip_from_ndc[2] * depth;
+    if (clip.w <= 0.0) return vec4(0.0, 0.0, depth, 0.0);
+    // The LR stretch needs the neighbour's own height; without it the height is not needed.
+    float height = lr_stretch_intensity > 0.0 ? height_above_plane(vec4(ndc_x, ndc_y, depth, 1.0)) : 0.0;
+    return vec4(stretched_target(clip, height, rt_size), depth, 1.0);
 }
 
-bool continuous(Neighbour a, Neighbour b) {
-    return a.valid && b.valid && abs(a.depth - b.depth) <= max_depth_step * max(a.depth, b.depth)
-        && distance(a.target, b.target) <= MAX_IMAGE_STEP;
+bool continuous(vec4 a, vec4 b) {
+    vec2 apart = a.xy - b.xy;
+    return a.w > 0.5 && b.w > 0.5 && abs(a.z - b.z) <= max_depth_step * max(a.z, b.z)
+        && dot(apart, apart) <= MAX_IMAGE_STEP * MAX_IMAGE_STEP;
+}
+
+float cross2(vec2 a, vec2 b) {
+    return a.x * b.y - a.y * b.x;
 }
 
 // Twice the signed area of a quadrilateral. The mirror reverses orientation: a patch of surface
 // that faces the mirror as it faces the camera maps to a quadrilateral of negative area, one that
 // turns away from the mirror (a box's top, seen from above) to a positive one.
 float signed_area(vec2 a, vec2 b, vec2 c, vec2 d) {
-    return (a.x * b.y - b.x * a.y) + (b.x * c.y - c.x * b.y) + (c.x * d.y - d.x * c.y) + (d.x * a.y - a.x * d.y);
+    return cross2(a, b) + cross2(b, c) + cross2(c, d) + cross2(d, a);
 }
 
-// The corner shared by the four sources p00, p10, p01, p11 (x, then y, in source texels), as the
-// mirror maps it, where the surface runs continuously through it: the mean of their images when
-// all four are on one surface (depths continuous pairwise and nearly planar), or the completion of
-// the parallelogram of three when the fourth belongs to another surface. Every source that shares
-// the corner computes it from the same four values in the same order, so neighbouring
-// quadrilaterals meet exactly. `member` says which of the four the corner is shared by.
-vec2 shared_corner(Neighbour p00, Neighbour p10, Neighbour p01, Neighbour p11, out bvec4 member) {
-    bool bottom = continuous(p00, p10), top = continuous(p01, p11);
-    bool left = continuous(p00, p01), right = continuous(p10, p11);
-    member = bvec4(false);
-    if (bottom && top && left && right && signed_area(p00.target, p10.target, p11.target, p01.target) < 0.0) {
-        float twist = abs((p00.depth + p11.depth) - (p10.depth + p01.depth));
-        float slope = abs(p10.depth - p00.depth) + abs(p01.depth - p00.depth)
-                    + abs(p11.depth - p10.depth) + abs(p11.depth - p01.depth);
-        if (twist <= 0.25 * slope + 1e-4 * max(max(p00.depth, p10.depth), max(p01.depth, p11.depth))) {
-            member = bvec4(true);
-            return 0.25 * ((p00.target + p10.target) + (p01.target + p11.target));
-        }
+// The corner shared by the 2x2 cell of sources p00, p10, p01, p11 (x, then y), as the source
+// `self` of them (0 to 3 in that order) sees it: false where the surface does not run through it
+// for this source. It is the mean of the four images where all four are on one surface (pairwise
+// continuous, facing the mirror and nearly planar: no crease folds the cell), or the completion
+// of the parallelogram of three where the fourth belongs to another surface. Every source of the
+// cell finds it from the same four values in the same order, so neighbouring quadrilaterals meet
+// exactly. `bottom`, `top`, `left`, `right` say which sides of the cell are continuous.
+bool cell_corner(vec4 p00, vec4 p10, vec4 p01, vec4 p11, bool bottom, bool top, bool left, bool right, int self,
+                 out vec2 corner) {
+    corner = vec2(0.0);
+    if (bottom && top && left && right) {
+        float twist = abs((p00.z + p11.z) - (p10.z + p01.z));
+        float slope = abs(p10.z - p00.z) + abs(p01.z - p00.z) + abs(p11.z - p10.z) + abs(p11.z - p01.z);
+        bool planar = twist <= 0.25 * slope + 1e-4 * max(max(p00.z, p10.z), max(p01.z, p11.z));
+        corner = 0.25 * ((p00.xy + p10.xy) + (p01.xy + p11.xy));
+        return planar && signed_area(p00.xy, p10.xy, p11.xy, p01.xy) < 0.0;
     }
-    // Three on one surface, the fourth off it: the corner of the parallelogram the three span.
-    if (bottom && left && !(top || right)) {
-        member = bvec4(true, true, true, false);
-        return 0.5 * (p10.target + p01.target);
+    // The one corner cut off by the two sides that are not continuous, if exactly two are not and
+    // they meet there; this source must be one of the other three.
+    int out_of = (!bottom && !left && top && right) ? 0 : (!bottom && !right && top && left) ? 1
+               : (!top && !left && bottom && right) ? 2 : (!top && !right && bottom && left) ? 3 : -1;
+    corner = (out_of == 0 || out_of == 3) ? 0.5 * (p10.xy + p01.xy) : 0.5 * (p00.xy + p11.xy);
+    return out_of >= 0 && out_of != self;
+}
+
+// The image's step per source texel along one axis, for the corners the surface does not run
+// through: the mean of the two one-sided steps where the surface continues alike on both sides,
+// else the one side that continues (where the depth steps unlike on the two sides, the side that
+// steps less: the other is a silhouette or a crease). `known` is false where neither does.
+vec2 axis_step(vec4 minus, vec4 self, vec4 plus, bool m, bool p, out vec2 plus_step, out vec2 minus_step,
+               out bool plus_ok, out bool minus_ok, out bool known) {
+    float gm = self.z - minus.z, gp = plus.z - self.z;
+    if (m && p && abs(gp - gm) > 0.5 * (abs(gp) + abs(gm)) + 1e-4 * self.z) {
+        m = abs(gm) <= abs(gp);
+        p = !m;
     }
-    if (bottom && right && !(top || left)) {
-        member = bvec4(true, true, false, true);
-        return 0.5 * (p00.target + p11.target);
-    }
-    if (top && left && !(bottom || right)) {
-        member = bvec4(true, false, true, true);
-        return 0.5 * (p00.target + p11.target);
-    }
-    if (top && right && !(bottom || left)) {
-        member = bvec4(false, true, true, true);
-        return 0.5 * (p10.target + p01.target);
-    }
-    return vec2(0.0);
+    plus_step = plus.xy - self.xy;
+    minus_step = self.xy - minus.xy;
+    plus_ok = p;
+    minus_ok = m;
+    known = m || p;
+    if (m && p && dot(plus_step, minus_step) > 0.0) return 0.5 * (plus_step + minus_step);
+    return p ? plus_step : minus_step;
+}
+
+// The step of a flat patch facing the camera at the source's depth, one source texel along
+// `offset` (in NDC).
+vec2 flat_step(vec4 ndc_point, vec2 offset, vec2 centre, float height, ivec2 rt_size) {
+    vec4 clip = mirror_clip_from_ndc * (ndc_point + vec4(offset, 0.0, 0.0));
+    return clip.w > 0.0 ? stretched_target(clip, height, rt_size) - centre : vec2(0.0);
 }
 
 // False where the source reflects nothing: background, at or under the plane, an image behind the
-// camera or off the screen. Else its height and the corners of the quadrilateral it covers, in
-// target texels, in the order (-,-), (+,-), (+,+), (-,+) of source x and y.
-bool mirror_footprint(ivec2 source, ivec2 rt_size, out float height, out vec2 corners[4]) {
+// camera, turned away from the mirror, or off the screen. Else its height and the corners of the
+// quadrilateral it covers, in target texels, in the order (-,-), (+,-), (+,+), (-,+) of source x
+// and y.
+bool mirror_footprint(ivec2 source, ivec2 rt_size, out float height, out vec2 c0, out vec2 c1, out vec2 c2,
+                      out vec2 c3) {
     if (any(greaterThanEqual(source, rt_size))) return false;
-    float depth;
-    vec2 uv = source_uv(source, rt_size, depth);
-    vec2 centre;
-    if (!mirror_image(uv, depth, rt_size, centre, height)) return false;
+    ivec2 full_size = textureSize(scene_depth, 0);
+    ivec2 low = full_texel_under(source - 1, rt_size, full_size);
+    ivec2 mid = full_texel_under(source, rt_size, full_size);
+    ivec2 high = full_texel_under(source + 1, rt_size, full_size);
+    vec3 xs = (vec3(low.x, mid.x, high.x) + 0.5) / float(full_size.x) * 2.0 - 1.0;
+    vec3 ys = (vec3(low.y, mid.y, high.y) + 0.5) / float(full_size.y) * 2.0 - 1.0;
+
+    // The source itself.
+    float depth = texelFetch(scene_depth, mid, 0).r;
+    if (is_background(depth)) return false;
+    vec4 ndc_point = vec4(xs.y, ys.y, depth, 1.0);
+    height = height_above_plane(ndc_point);
     // At or under the plane no mirror shows it; a hair above it (float32 rebuilds a point on the
     // plane that far from the eye with about this error), it would only reflect onto itself.
-    float distance_to_eye = 1.0 / dot(relative_w_from_ndc, ndc_from_depth(uv, depth));
-    if (height <= min_height_per_distance * distance_to_eye) return false;
+    if (height <= min_height_per_distance / dot(relative_w_from_ndc, ndc_point)) return false;
+    vec4 clip = mirror_clip_from_ndc * ndc_point;
+    if (clip.w <= 0.0) return false;
+    vec2 centre = stretched_target(clip, height, rt_size);
+    // No corner lies farther from the image than the neighbours' images do (at most MAX_IMAGE_STEP
+    // apart): an image farther off the screen covers nothing on it.
+    if (any(lessThan(centre, vec2(-MAX_IMAGE_STEP))) || any(greaterThan(centre, vec2(rt_size) + MAX_IMAGE_STEP))) {
+        return false;
+    }
+    vec4 n11 = vec4(centre, depth, 1.0);
 
-    Neighbour around[3][3];  // [x + 1][y + 1]
-    for (int dx = -1; dx <= 1; ++dx) {
-        for (int dy = -1; dy <= 1; ++dy) {
-            around[dx + 1][dy + 1] = (dx == 0 && dy == 0) ? Neighbour(true, depth, centre)
-                                                         : neighbour_image(source + ivec2(dx, dy), rt_size);
+    // Its eight neighbours.
+    bool left_in = source.x > 0, right_in = source.x + 1 < rt_size.x;
+    bool below_in = source.y > 0, above_in = source.y + 1 < rt_size.y;
+    vec4 column0 = mirror_clip_from_ndc[0] * xs.x, column1 = mirror_clip_from_ndc[0] * xs.y;
+    vec4 column2 = mirror_clip_from_ndc[0] * xs.z;
+    vec4 row0 = mirror_clip_from_ndc[1] * ys.x + mirror_clip_from_ndc[3];
+    vec4 row1 = mirror_clip_from_ndc[1] * ys.y + mirror_clip_from_ndc[3];
+    vec4 row2 = mirror_clip_from_ndc[1] * ys.z + mirror_clip_from_ndc[3];
+#if RT_IS_FULL_SIZE
+    // The 3x3 are neighbouring full-size texels: four gathers fetch them all.
+    vec2 texel_size = 1.0 / vec2(full_size);
+    vec4 below_left = textureGather(scene_depth, vec2(mid) * texel_size);             // (x-1..x, y-1..y)
+    vec4 below_right = textureGather(scene_depth, (vec2(mid) + vec2(1.0, 0.0)) * texel_size);
+    vec4 above_left = textureGather(scene_depth, (vec2(mid) + vec2(0.0, 1.0)) * texel_size);
+    vec4 above_right = textureGather(scene_depth, (vec2(mid) + 1.0) * texel_size);
+    // A gather's components: x = (i0, j1), y = (i1, j1), z = (i1, j0), w = (i0, j0).
+    float d00 = below_left.w, d10 = below_left.z, d20 = below_right.z;
+    float d01 = below_left.x, d21 = below_right.y;
+    float d02 = above_left.x, d12 = above_left.y, d22 = above_right.y;
+#else
+    float d00 = texelFetch(scene_depth, ivec2(low.x, low.y), 0).r, d10 = texelFetch(scene_depth, ivec2(mid.x, low.y), 0).r;
+    float d20 = texelFetch(scene_depth, ivec2(high.x, low.y), 0).r, d01 = texelFetch(scene_depth, ivec2(low.x, mid.y), 0).r;
+    float d21 = texelFetch(scene_depth, ivec2(high.x, mid.y), 0).r, d02 = texelFetch(scene_depth, ivec2(low.x, high.y), 0).r;
+    float d12 = texelFetch(scene_depth, ivec2(mid.x, high.y), 0).r, d22 = texelFetch(scene_depth, ivec2(high.x, high.y), 0).r;
+#endif
+    vec4 n00 = neighbour_image(column0, row0, xs.x, ys.x, d00, left_in && below_in, rt_size);
+    vec4 n10 = neighbour_image(column1, row0, xs.y, ys.x, d10, below_in, rt_size);
+    vec4 n20 = neighbour_image(column2, row0, xs.z, ys.x, d20, right_in && below_in, rt_size);
+    vec4 n01 = neighbour_image(column0, row1, xs.x, ys.y, d01, left_in, rt_size);
+    vec4 n21 = neighbour_image(column2, row1, xs.z, ys.y, d21, right_in, rt_size);
+    vec4 n02 = neighbour_image(column0, row2, xs.x, ys.z, d02, left_in && above_in, rt_size);
+    vec4 n12 = neighbour_image(column1, row2, xs.y, ys.z, d12, above_in, rt_size);
+    vec4 n22 = neighbour_image(column2, row2, xs.z, ys.z, d22, right_in && above_in, rt_size);
+
+    // Which neighbouring pairs lie on one surface: xIJ between (I, J) and (I + 1, J), yIJ between
+    // (I, J) and (I, J + 1).
+    bool x00 = continuous(n00, n10), x10 = continuous(n10, n20), x01 = continuous(n01, n11);
+    bool x11 = continuous(n11, n21), x02 = continuous(n02, n12), x12 = continuous(n12, n22);
+    bool y00 = continuous(n00, n01), y01 = continuous(n01, n02), y10 = continuous(n10, n11);
+    bool y11 = continuous(n11, n12), y20 = continuous(n20, n21), y21 = continuous(n21, n22);
+
+    // The source is the cell's top right in the (-,-) corner's cell, top left in (+,-)'s, bottom
+    // left in (+,+)'s and bottom right in (-,+)'s.
+    bool shared0 = cell_corner(n00, n10, n01, n11, x00, x01, y00, y10, 3, c0);
+    bool shared1 = cell_corner(n10, n20, n11, n21, x10, x11, y10, y20, 2, c1);
+    bool shared2 = cell_corner(n11, n21, n12, n22, x11, x12, y11, y21, 0, c2);
+    bool shared3 = cell_corner(n01, n11, n02, n12, x01, x02, y01, y11, 1, c3);
+    if (!(shared0 && shared1 && shared2 && shared3)) {
+        // Some corner the surface does not run through (most sources have none): there the corner
+        // is half a step along each axis from the source's image.
+        vec2 px, mx, py, my;
+        bool px_ok, mx_ok, py_ok, my_ok, x_known, y_known;
+        vec2 step_x = axis_step(n01, n11, n21, x01, x11, px, mx, px_ok, mx_ok, x_known);
+        vec2 step_y = axis_step(n10, n11, n12, y10, y11, py, my, py_ok, my_ok, y_known);
+        if (!x_known) step_x = flat_step(ndc_point, vec2(2.0 / float(rt_size.x), 0.0), centre, height, rt_size);
+        if (!y_known) step_y = flat_step(ndc_point, vec2(0.0, 2.0 / float(rt_size.y)), centre, height, rt_size);
+        if (cross2(step_x, step_y) >= 0.0) {
+            // Folded (the mirror's own silhouette of a curved surface: beyond it the surface turns
+            // away from the mirror): of the one-sided pairs, the first that faces the mirror.
+            if (px_ok && py_ok && cross2(px, py) < 0.0) { step_x = px; step_y = py; }
+            else if (px_ok && my_ok && cross2(px, my) < 0.0) { step_x = px; step_y = my; }
+            else if (mx_ok && py_ok && cross2(mx, py) < 0.0) { step_x = mx; step_y = py; }
+            else if (mx_ok && my_ok && cross2(mx, my) < 0.0) { step_x = mx; step_y = my; }
         }
-    }
-    Neighbour self = around[1][1];
-    // For the corners the surface does not run through, the image's step per source texel along
-    // each axis: the mean of the two one-sided steps where the surface continues alike on both
-    // sides, else one of them. A side does not count where the depth steps unlike the other side
-    // (a silhouette or a crease there), and where the image folds back (the mirror's own
-    // silhouette of a curved surface: what lies beyond turns away from the mirror) only the side
-    // the surface faces the mirror on does. Where the surface continues on neither side, the step
-    // of a flat patch facing the camera at the source's depth.
-    vec2 steps[2][3];  // [axis][0: both sides, 1: plus side, 2: minus side]
-    bool usable[2][3];
-    for (int axis = 0; axis < 2; ++axis) {
-        Neighbour minus = axis == 0 ? around[0][1] : around[1][0];
-        Neighbour plus = axis == 0 ? around[2][1] : around[1][2];
-        bool m = continuous(minus, self), p = continuous(plus, self);
-        float gm = depth - minus.depth, gp = plus.depth - depth;
-        if (m && p && abs(gp - gm) > 0.5 * (abs(gp) + abs(gm)) + 1e-4 * depth) {
-            m = abs(gm) <= abs(gp);
-            p = !m;
-        }
-        steps[axis][1] = plus.target - centre;
-        steps[axis][2] = centre - minus.target;
-        steps[axis][0] = 0.5 * (steps[axis][1] + steps[axis][2]);
-        usable[axis][1] = p;
-        usable[axis][2] = m;
-        usable[axis][0] = p && m && dot(steps[axis][1], steps[axis][2]) > 0.0;
-        if (!(m || p)) {
-            vec2 offset = axis == 0 ? vec2(1.0 / float(rt_size.x), 0.0) : vec2(0.0, 1.0 / float(rt_size.y));
-            vec2 moved;
-            float moved_height;
-            steps[axis][0] = mirror_image(uv + offset, depth, rt_size, moved, moved_height) ? moved - centre : vec2(0.0);
-            usable[axis][0] = true;
-        }
-    }
-    vec2 step_along[2] = vec2[2](vec2(0.0), vec2(0.0));
-    bool chosen = false;
-    for (int i = 0; i < 3 && !chosen; ++i) {
-        for (int j = 0; j < 3 && !chosen; ++j) {
-            // Facing the mirror: the steps span a parallelogram of negative area (see signed_area).
-            if (usable[0][i] && usable[1][j] && steps[0][i].x * steps[1][j].y - steps[0][i].y * steps[1][j].x < 0.0) {
-                step_along[0] = steps[0][i];
-                step_along[1] = steps[1][j];
-                chosen = true;
-            }
-        }
-    }
-    const ivec2 corner_sides[4] = ivec2[4](ivec2(-1, -1), ivec2(1, -1), ivec2(1, 1), ivec2(-1, 1));
-    for (int c = 0; c < 4; ++c) {
-        ivec2 s = corner_sides[c];
-        // The corner's four sources, lower left first, and which of them this source is.
-        int x0 = min(s.x, 0) + 1, y0 = min(s.y, 0) + 1;
-        int self_index = (1 - x0) + 2 * (1 - y0);
-        bvec4 member;
-        vec2 corner = shared_corner(around[x0][y0], around[x0 + 1][y0], around[x0][y0 + 1], around[x0 + 1][y0 + 1],
-                                    member);
-        corners[c] = member[self_index] ? corner : centre + 0.5 * (float(s.x) * step_along[0] + float(s.y) * step_along[1]);
+        vec2 half_x = 0.5 * step_x, half_y = 0.5 * step_y;
+        if (!shared0) c0 = centre - half_x - half_y;
+        if (!shared1) c1 = centre + half_x - half_y;
+        if (!shared2) c2 = centre + half_x + half_y;
+        if (!shared3) c3 = centre - half_x + half_y;
     }
     // A surface turned away from the mirror (or edge-on to it) is behind what the mirror shows.
-    if (signed_area(corners[0], corners[1], corners[2], corners[3]) >= 0.0) return false;
-    vec2 low = min(min(corners[0], corners[1]), min(corners[2], corners[3]));
-    vec2 high = max(max(corners[0], corners[1]), max(corners[2], corners[3]));
-    return all(lessThan(low, vec2(rt_size))) && all(greaterThan(high, vec2(0.0)));
+    if (signed_area(c0, c1, c2, c3) >= 0.0) return false;
+    vec2 lowest = min(min(c0, c1), min(c2, c3)), highest = max(max(c0, c1), max(c2, c3));
+    return all(lessThan(lowest, vec2(rt_size))) && all(greaterThan(highest, vec2(0.0)));
 }
 
 // The target texels whose centres the bounding box of the corners holds, at most MAX_COVER on
-// each axis around the source's image.
-void cover_bounds(vec2 corners[4], ivec2 rt_size, out ivec2 first, out ivec2 last) {
-    vec2 low = min(min(corners[0], corners[1]), min(corners[2], corners[3]));
-    vec2 high = max(max(corners[0], corners[1]), max(corners[2], corners[3]));
-    first = max(ivec2(ceil(low - 0.5)), ivec2(0));
-    last = min(ivec2(floor(high - 0.5)), rt_size - 1);
+// each axis.
+void cover_bounds(vec2 c0, vec2 c1, vec2 c2, vec2 c3, ivec2 rt_size, out ivec2 first, out ivec2 last) {
+    vec2 lowest = min(min(c0, c1), min(c2, c3)), highest = max(max(c0, c1), max(c2, c3));
+    first = max(ivec2(ceil(lowest - 0.5)), ivec2(0));
+    last = min(ivec2(floor(highest - 0.5)), rt_size - 1);
     last = min(last, first + (MAX_COVER - 1));
+}
+
+bool left_of(vec2 a, vec2 b, vec2 point) {
+    return (b.x - a.x) * (point.y - a.y) - (b.y - a.y) * (point.x - a.x) > 0.0;
 }
 
 // Whether a texel centre lies inside the quadrilateral (negative area, as mirror_footprint keeps
 // them) or on its border: where two sources share an edge, both cover the texels on it and the
 // lower key wins.
-bool covers(vec2 corners[4], vec2 point) {
-    for (int i = 0; i < 4; ++i) {
-        vec2 a = corners[i], b = corners[(i + 1) % 4];
-        if ((b.x - a.x) * (point.y - a.y) - (b.y - a.y) * (point.x - a.x) > 0.0) return false;
-    }
-    return true;
+bool covers(vec2 c0, vec2 c1, vec2 c2, vec2 c3, vec2 point) {
+    return !(left_of(c0, c1, point) || left_of(c1, c2, point) || left_of(c2, c3, point) || left_of(c3, c0, point));
 }

@@ -12,8 +12,8 @@ layout(local_size_x = GROUP_SIZE, local_size_y = GROUP_SIZE) in;
 void main() {
     ivec2 source = ivec2(gl_GlobalInvocationID.xy);
     float height;
-    vec2 corners[4];
-    if (!mirror_footprint(source, rt_size, height, corners)) return;
+    vec2 c0, c1, c2, c3;
+    if (!mirror_footprint(source, rt_size, height, c0, c1, c2, c3)) return;
 
 #if ENCODING_EXACT
     uint key = floatBitsToUint(height);
@@ -21,13 +21,13 @@ void main() {
     uint key = encode_hash(source);
 #endif
     ivec2 first, last;
-    cover_bounds(corners, rt_size, first, last);
+    cover_bounds(c0, c1, c2, c3, rt_size, first, last);
     for (int y = first.y; y <= last.y; ++y) {
         for (int x = first.x; x <= last.x; ++x) {
             ivec2 texel = ivec2(x, y);
             // Values only fall, so a load that already shows a key as low proves the atomic
             // would change nothing, however stale it is.
-            if (covers(corners, vec2(texel) + 0.5) && projection_load(texel, 0) > key) {
+            if (covers(c0, c1, c2, c3, vec2(texel) + 0.5) && projection_load(texel, 0) > key) {
                 projection_min(texel, 0, key);
             }
         }

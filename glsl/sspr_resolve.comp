@@ -20,21 +20,24 @@ void main() {
         // A crack: no quadrilateral's border quite reached this centre, but the texels on both
         // sides of it, along some direction, are filled. It takes the nearer of the two (the lower
         // key). Texels at the border of a reflection have no pair and stay empty.
-        const ivec2 pairs[4] = ivec2[4](ivec2(1, 0), ivec2(0, 1), ivec2(1, 1), ivec2(1, -1));
+        // Open floor and sky have no filled neighbour: one of each pair is loaded first, and the
+        // other only where it is filled.
+        ivec2 last = rt_size - 1;
         uint best = EMPTY_HASH;
+        ivec2 best_texel = texel;
+        const ivec2 pairs[4] = ivec2[4](ivec2(1, 0), ivec2(0, 1), ivec2(1, 1), ivec2(1, -1));
         for (int i = 0; i < 4; ++i) {
-            ivec2 a = clamp(texel + pairs[i], ivec2(0), rt_size - 1), b = clamp(texel - pairs[i], ivec2(0), rt_size - 1);
-            uint key_a = projection_load(a, 0), key_b = projection_load(b, 0);
-            if (key_a != EMPTY_HASH && key_b != EMPTY_HASH) {
-#if CRACK_FARTHER
-                uint pick = max(key_a, key_b);
-                if (best == EMPTY_HASH || pick > best) { best = pick; winner = projection_load(key_a == pick ? a : b, PROJECTION_LAYERS - 1); }
-#else
-                uint pick = min(key_a, key_b);
-                if (pick < best) { best = pick; winner = projection_load(key_a == pick ? a : b, PROJECTION_LAYERS - 1); }
-#endif
+            ivec2 a = clamp(texel - pairs[i], ivec2(0), last);
+            uint key_a = projection_load(a, 0);
+            if (key_a == EMPTY_HASH) continue;
+            ivec2 b = clamp(texel + pairs[i], ivec2(0), last);
+            uint key_b = projection_load(b, 0);
+            if (key_b != EMPTY_HASH && min(key_a, key_b) < best) {
+                best = min(key_a, key_b);
+                best_texel = key_a <= key_b ? a : b;
             }
         }
+        if (best != EMPTY_HASH) winner = projection_load(best_texel, PROJECTION_LAYERS - 1);
         if (winner == EMPTY_HASH) return;  // nothing projected here: keeps Clear's transparent black
     }
 #if ENCODING_EXACT

@@ -48,8 +48,8 @@ class SSPR:
         self.targets: SSPRTargets | None = None
 
     def run(self, frame: FrameTargets, view: FrameView, params: Params, timer) -> moderngl.Texture:
-        layout = Layout(rt_size(frame.size, params.rt_scale, params.encoding),
-                        params.encoding, params.projection_buffer)
+        size = rt_size(frame.size, params.rt_scale, params.encoding)
+        layout = Layout(size, params.encoding, params.projection_buffer, full_size=size == frame.size)
         self.targets = remade(self.targets, layout, lambda layout: SSPRTargets(self.ctx, layout),
                               made_for=lambda targets: targets.layout)
         between_passes = moderngl.SHADER_IMAGE_ACCESS_BARRIER_BIT | (

@@ -20,24 +20,25 @@ MAX_RT_SIDE = {"seed": 4096, "exact": 65536}
 
 @dataclass(frozen=True)
 class Layout:
-    """What the projection buffer is for a frame: RT size (w, h), encoding and storage."""
+    """What the projection buffer is for a frame: RT size (w, h), encoding and storage, and
+    whether the RT is the full size (its sources are then neighbouring full-size texels)."""
     size: tuple[int, int]
     encoding: str  # params.ENCODINGS
     storage: str   # params.PROJECTION_BUFFERS
+    full_size: bool = False
 
     @property
     def layers(self) -> int:
         return 2 if self.encoding == "exact" else 1
 
     def defines(self) -> dict[str, int]:
-        import os
-        return {"ENCODING_EXACT": int(self.encoding == "exact"),
-                "PROJECTION_SSBO": int(self.storage == "ssbo"), "CRACK_FARTHER": int(os.environ.get("CRACK_FARTHER", "0"))}
+        return {"ENCODING_EXACT": int(self.encoding == "exact"), "PROJECTION_SSBO": int(self.storage == "ssbo"),
+                "RT_IS_FULL_SIZE": int(self.full_size)}
 
     @property
-    def variant(self) -> tuple[str, str]:
+    def variant(self) -> tuple:
         """What the shaders are compiled for (the size is a uniform)."""
-        return self.encoding, self.storage
+        return self.encoding, self.storage, self.full_size
 
 
 def rt_size(size: tuple[int, int], rt_scale: int, encoding: str) -> tuple[int, int]:
