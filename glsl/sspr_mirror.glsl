@@ -8,14 +8,14 @@
 // height above the plane added in double precision, so a world far from the origin reflects as
 // precisely as one at it.
 //
-// Coverage. A source texel stands for the square of the screen it was rasterized over; the mirror
-// maps that square to a quadrilateral of the target, and the source covers the target texels whose
-// centres lie inside it. Its corners are where the mirror takes the square's corners: on a surface
-// continuous around the source, the mean of the images of the four source centres that share the
+// Coverage. A source texel stands for the square of the screen it covers; the mirror maps that
+// square to a quadrilateral of the target, and the source covers the target texels whose centres
+// lie inside it. Its corners are where the mirror takes the square's corners: on a surface
+// continuous around the source, interpolated from the images of the four sources that share the
 // corner (so neighbouring quadrilaterals share their corners and tile the surface's image without
-// gap or overlap, however perspective stretches it); at a silhouette or a crease, the corner is
-// extrapolated from the source's own image along the sides where the surface continues, or along
-// the mapping of a flat, camera-facing patch where it continues on neither. Reading the colour of
+// gap or overlap, however perspective stretches it); at a silhouette or a crease, extrapolated
+// from the source's own image along the sides where the surface continues, or along the mapping
+// of a flat, camera-facing patch where it continues on neither. Reading the colour of
 // the covering source is then reading the main image where the exact inverse mapping lands, to the
 // texel: what the metrics' ceiling does.
 //
@@ -94,27 +94,36 @@ float signed_area(vec2 a, vec2 b, vec2 c, vec2 d) {
 
 // The corner shared by the 2x2 cell of sources p00, p10, p01, p11 (x, then y), as the source
 // `self` of them (0 to 3 in that order) sees it: false where the surface does not run through it
-// for this source. It is the mean of the four images where all four are on one surface (pairwise
-// continuous, facing the mirror and nearly planar: no crease folds the cell), or the completion
-// of the parallelogram of three where the fourth belongs to another surface. Every source of the
-// cell finds it from the same four values in the same order, so neighbouring quadrilaterals meet
-// exactly. `bottom`, `top`, `left`, `right` say which sides of the cell are continuous.
+// for this source. It is where the cell's images, interpolated bilinearly, put the corner of the
+// RT texels (`at`: its place between the four sources' samples, which lie at the full-size texels
+// under the RT texels, not always at their centres), where all four are on one surface (pairwise
+// continuous, facing the mirror and nearly planar: no crease folds the cell); where the fourth
+// belongs to another surface, the same with the fourth replaced by the completion of the
+// parallelogram of the other three. Every source of the cell finds it from the same values in
+// the same order, so neighbouring quadrilaterals meet exactly. `bottom`, `top`, `left`, `right`
+// say which sides of the cell are continuous.
 bool cell_corner(vec4 p00, vec4 p10, vec4 p01, vec4 p11, bool bottom, bool top, bool left, bool right, int self,
-                 out vec2 corner) {
-    corner = vec2(0.0);
+                 vec2 at, out vec2 corner) {
+    vec2 q00 = p00.xy, q10 = p10.xy, q01 = p01.xy, q11 = p11.xy;
+    bool tiled = false;
     if (bottom && top && left && right) {
         float twist = abs((p00.z + p11.z) - (p10.z + p01.z));
         float slope = abs(p10.z - p00.z) + abs(p01.z - p00.z) + abs(p11.z - p10.z) + abs(p11.z - p01.z);
         bool planar = twist <= 0.25 * slope + 1e-4 * max(max(p00.z, p10.z), max(p01.z, p11.z));
-        corner = 0.25 * ((p00.xy + p10.xy) + (p01.xy + p11.xy));
-        return planar && signed_area(p00.xy, p10.xy, p11.xy, p01.xy) < 0.0;
+        tiled = planar && signed_area(q00, q10, q11, q01) < 0.0;
+    } else {
+        // The one source cut off by the two sides that are not continuous, if exactly two are not
+        // and they meet at it; this source must be one of the other three.
+        int out_of = (!bottom && !left && top && right) ? 0 : (!bottom && !right && top && left) ? 1
+                   : (!top && !left && bottom && right) ? 2 : (!top && !right && bottom && left) ? 3 : -1;
+        tiled = out_of >= 0 && out_of != self;
+        if (out_of == 0) q00 = q10 + q01 - q11;
+        if (out_of == 1) q10 = q00 + q11 - q01;
+        if (out_of == 2) q01 = q00 + q11 - q10;
+        if (out_of == 3) q11 = q10 + q01 - q00;
     }
-    // The one corner cut off by the two sides that are not continuous, if exactly two are not and
-    // they meet there; this source must be one of the other three.
-    int out_of = (!bottom && !left && top && right) ? 0 : (!bottom && !right && top && left) ? 1
-               : (!top && !left && bottom && right) ? 2 : (!top && !right && bottom && left) ? 3 : -1;
-    corner = (out_of == 0 || out_of == 3) ? 0.5 * (p10.xy + p01.xy) : 0.5 * (p00.xy + p11.xy);
-    return out_of >= 0 && out_of != self;
+    corner = mix(mix(q00, q10, at.x), mix(q01, q11, at.x), at.y);
+    return tiled;
 }
 
 // The image's step per source texel along one axis, for the corners the surface does not run
@@ -157,6 +166,13 @@ bool mirror_footprint(ivec2 source, ivec2 rt_size, out float height, out vec2 c0
     ivec2 high = full_texel_under(source + 1, rt_size, full_size);
     vec3 xs = (vec3(low.x, mid.x, high.x) + 0.5) / float(full_size.x) * 2.0 - 1.0;
     vec3 ys = (vec3(low.y, mid.y, high.y) + 0.5) / float(full_size.y) * 2.0 - 1.0;
+    // Where the three columns' and rows' samples lie in RT texels, and where the source's texel's
+    // edges lie between them.
+    vec3 sample_x = (vec3(low.x, mid.x, high.x) + 0.5) * (float(rt_size.x) / float(full_size.x));
+    vec3 sample_y = (vec3(low.y, mid.y, high.y) + 0.5) * (float(rt_size.y) / float(full_size.y));
+    vec2 edge_low = vec2(source), edge_high = vec2(source + 1);
+    vec2 at_low = (edge_low - vec2(sample_x.x, sample_y.x)) / (vec2(sample_x.y, sample_y.y) - vec2(sample_x.x, sample_y.x));
+    vec2 at_high = (edge_high - vec2(sample_x.y, sample_y.y)) / (vec2(sample_x.z, sample_y.z) - vec2(sample_x.y, sample_y.y));
 
     // The source itself.
     float depth = texelFetch(scene_depth, mid, 0).r;
@@ -201,13 +217,13 @@ bool mirror_footprint(ivec2 source, ivec2 rt_size, out float height, out vec2 c0
     float d21 = texelFetch(scene_depth, ivec2(high.x, mid.y), 0).r, d02 = texelFetch(scene_depth, ivec2(low.x, high.y), 0).r;
     float d12 = texelFetch(scene_depth, ivec2(mid.x, high.y), 0).r, d22 = texelFetch(scene_depth, ivec2(high.x, high.y), 0).r;
 #endif
-    vec4 n00 = neighbour_image(column0, row0, xs.x, ys.x, d00, left_in && below_in, rt_size);
     vec4 n10 = neighbour_image(column1, row0, xs.y, ys.x, d10, below_in, rt_size);
-    vec4 n20 = neighbour_image(column2, row0, xs.z, ys.x, d20, right_in && below_in, rt_size);
     vec4 n01 = neighbour_image(column0, row1, xs.x, ys.y, d01, left_in, rt_size);
     vec4 n21 = neighbour_image(column2, row1, xs.z, ys.y, d21, right_in, rt_size);
-    vec4 n02 = neighbour_image(column0, row2, xs.x, ys.z, d02, left_in && above_in, rt_size);
     vec4 n12 = neighbour_image(column1, row2, xs.y, ys.z, d12, above_in, rt_size);
+    vec4 n00 = neighbour_image(column0, row0, xs.x, ys.x, d00, left_in && below_in, rt_size);
+    vec4 n20 = neighbour_image(column2, row0, xs.z, ys.x, d20, right_in && below_in, rt_size);
+    vec4 n02 = neighbour_image(column0, row2, xs.x, ys.z, d02, left_in && above_in, rt_size);
     vec4 n22 = neighbour_image(column2, row2, xs.z, ys.z, d22, right_in && above_in, rt_size);
 
     // Which neighbouring pairs lie on one surface: xIJ between (I, J) and (I + 1, J), yIJ between
@@ -219,10 +235,10 @@ bool mirror_footprint(ivec2 source, ivec2 rt_size, out float height, out vec2 c0
 
     // The source is the cell's top right in the (-,-) corner's cell, top left in (+,-)'s, bottom
     // left in (+,+)'s and bottom right in (-,+)'s.
-    bool shared0 = cell_corner(n00, n10, n01, n11, x00, x01, y00, y10, 3, c0);
-    bool shared1 = cell_corner(n10, n20, n11, n21, x10, x11, y10, y20, 2, c1);
-    bool shared2 = cell_corner(n11, n21, n12, n22, x11, x12, y11, y21, 0, c2);
-    bool shared3 = cell_corner(n01, n11, n02, n12, x01, x02, y01, y11, 1, c3);
+    bool shared0 = cell_corner(n00, n10, n01, n11, x00, x01, y00, y10, 3, vec2(at_low.x, at_low.y), c0);
+    bool shared1 = cell_corner(n10, n20, n11, n21, x10, x11, y10, y20, 2, vec2(at_high.x, at_low.y), c1);
+    bool shared2 = cell_corner(n11, n21, n12, n22, x11, x12, y11, y21, 0, vec2(at_high.x, at_high.y), c2);
+    bool shared3 = cell_corner(n01, n11, n02, n12, x01, x02, y01, y11, 1, vec2(at_low.x, at_high.y), c3);
     if (!(shared0 && shared1 && shared2 && shared3)) {
         // Some corner the surface does not run through (most sources have none): there the corner
         // is half a step along each axis from the source's image.
@@ -240,6 +256,9 @@ bool mirror_footprint(ivec2 source, ivec2 rt_size, out float height, out vec2 c0
             else if (mx_ok && py_ok && cross2(mx, py) < 0.0) { step_x = mx; step_y = py; }
             else if (mx_ok && my_ok && cross2(mx, my) < 0.0) { step_x = mx; step_y = my; }
         }
+        // Where the surface ends between this source's sample and the next one's (at RT scale 1
+        // its texel's edge; elsewhere the samples are not at the texels' centres), the best guess
+        // is half way.
         vec2 half_x = 0.5 * step_x, half_y = 0.5 * step_y;
         if (!shared0) c0 = centre - half_x - half_y;
         if (!shared1) c1 = centre + half_x - half_y;

@@ -8,6 +8,11 @@ layout(local_size_x = GROUP_SIZE, local_size_y = GROUP_SIZE) in;
 #include "sspr_fade.glsl"
 
 layout(binding = TEXTURE_SCENE_COLOR) uniform sampler2D scene_color;           // full size, bilinear
+// Clip coordinates of the world's down direction (a point at infinity): where a point's image moves
+// as the point rises, on the screen (its mirror image falls).
+uniform vec4 down_clip;
+// How many texels a hole looks for a filled one, toward what lies farther along the reflected ray.
+const int HOLE_MARCH = 2;
 layout(rgba8, binding = IMAGE_OUTPUT) uniform writeonly image2D reflection;   // RT size
 
 void main() {
@@ -17,27 +22,22 @@ void main() {
     // The winner's layer is the last one: the hash itself (seed), or the picked source (exact).
     uint winner = projection_load(texel, PROJECTION_LAYERS - 1);
     if (winner == EMPTY_HASH) {
-        // A crack: no quadrilateral's border quite reached this centre, but the texels on both
-        // sides of it, along some direction, are filled. It takes the nearer of the two (the lower
-        // key). Texels at the border of a reflection have no pair and stay empty.
-        // Open floor and sky have no filled neighbour: one of each pair is loaded first, and the
-        // other only where it is filled.
-        ivec2 last = rt_size - 1;
-        uint best = EMPTY_HASH;
-        ivec2 best_texel = texel;
-        const ivec2 pairs[4] = ivec2[4](ivec2(1, 0), ivec2(0, 1), ivec2(1, 1), ivec2(1, -1));
-        for (int i = 0; i < 4; ++i) {
-            ivec2 a = clamp(texel - pairs[i], ivec2(0), last);
-            uint key_a = projection_load(a, 0);
-            if (key_a == EMPTY_HASH) continue;
-            ivec2 b = clamp(texel + pairs[i], ivec2(0), last);
-            uint key_b = projection_load(b, 0);
-            if (key_b != EMPTY_HASH && min(key_a, key_b) < best) {
-                best = min(key_a, key_b);
-                best_texel = key_a <= key_b ? a : b;
+        // A hole (no quadrilateral reached this centre): take the first texel filled toward what
+        // lies farther along the reflected ray (where a point's image moves as the point rises),
+        // not the nearest, which would grow the reflection of what is in front. Mostly these are
+        // the sliver between an object and its reflection, which an RT coarser than the screen
+        // leaves where the object's lowest samples miss it, and cracks between quadrilaterals.
+        vec2 ndc = (vec2(texel) + 0.5) / vec2(rt_size) * 2.0 - 1.0;
+        vec2 away = (down_clip.xy - ndc * down_clip.w) * vec2(rt_size);
+        if (dot(away, away) > 0.0) {
+            away = normalize(away);
+            for (int k = 1; k <= HOLE_MARCH && winner == EMPTY_HASH; ++k) {
+                ivec2 q = ivec2(floor(vec2(texel) + 0.5 + float(k) * away));
+                if (all(greaterThanEqual(q, ivec2(0))) && all(lessThan(q, rt_size))) {
+                    winner = projection_load(q, PROJECTION_LAYERS - 1);
+                }
             }
         }
-        if (best != EMPTY_HASH) winner = projection_load(best_texel, PROJECTION_LAYERS - 1);
         if (winner == EMPTY_HASH) return;  // nothing projected here: keeps Clear's transparent black
     }
 #if ENCODING_EXACT

@@ -1,9 +1,9 @@
 #version 430
 // The viewer's decoded-hash view: for each RT texel of the SSPR projection buffer, where its
 // winning source is, as colours. red = horizontal offset (source - target) / RT width, 0.5 = none;
-// green = vertical offset / RT height (sources lie above their reflection); blue = the fade the
-// seed's hash carries (1 in the exact encoding, which keeps none); black = no source reached the
-// texel (a hole). Compiled per encoding and storage, as the SSPR passes are.
+// green = vertical offset / RT height (sources lie above their reflection); blue = 1 where a source
+// reached the texel; black = no source reached it (a hole, or what Resolve fills as a crack).
+// Compiled per encoding and storage, as the SSPR passes are.
 #include "sspr_hash.glsl"
 #include "sspr_projection.glsl"
 
@@ -20,11 +20,9 @@ void main() {
     }
 #if ENCODING_EXACT
     ivec2 source = decode_source(projection_load(target, 1));
-    float fade = 1.0;
 #else
     ivec2 source = hash_source(first);
-    float fade = hash_fade(first);
 #endif
     vec2 offset = vec2(source - target) / vec2(rt_size);
-    frag_color = vec4(clamp(0.5 + offset.x, 0.0, 1.0), clamp(offset.y, 0.0, 1.0), fade, 1.0);
+    frag_color = vec4(clamp(0.5 + offset.x, 0.0, 1.0), clamp(offset.y, 0.0, 1.0), 1.0, 1.0);
 }

@@ -41,7 +41,7 @@ def test_filled_mask_takes_the_nearest_reflection_texel():
     reflection = np.zeros((2, 3, 4))
     reflection[0, 2, 3] = 0.5
     reflection[1, 0, 3] = 1.0
-    filled = metrics.filled_mask(reflection, (6, 4))
+    filled = metrics.filled_mask({"reflection": reflection}, (6, 4))
     expected = np.zeros((4, 6), bool)
     expected[0:2, 4:6] = True
     expected[2:4, 0:2] = True

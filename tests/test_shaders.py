@@ -21,13 +21,13 @@ def test_include_expands_once_and_defines_follow_version():
     version = (resources.glsl_dir() / "sspr_project.comp").read_text().splitlines()[0]
     assert version.startswith("#version") and lines[0] == version and lines[1] == "#define GROUP_SIZE 8"
     assert files == ["sspr_project.comp", "sspr_hash.glsl", "sspr_projection.glsl", "sspr_mirror.glsl",
-                     "screen.glsl", "sspr_fade.glsl"]
+                     "screen.glsl"]
     assert source.count("uint encode_hash(") == 1
     assert "#include" not in source
 
 
-SSPR_VARIANTS = [Layout((1, 1), encoding, storage).defines()
-                 for encoding, storage in itertools.product(ENCODINGS, PROJECTION_BUFFERS)]
+SSPR_VARIANTS = [Layout((1, 1), encoding, storage, full_size).defines()
+                 for encoding, storage, full_size in itertools.product(ENCODINGS, PROJECTION_BUFFERS, (False, True))]
 
 
 @pytest.mark.parametrize("sspr_variant", SSPR_VARIANTS, ids=lambda defines: ",".join(map(str, defines.values())))

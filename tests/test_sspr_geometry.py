@@ -14,6 +14,8 @@ from sspr_gl.params import ENCODINGS, PROJECTION_BUFFERS
 from sspr_gl.passes.sspr import rt_size
 from sspr_gl.passes.sspr.targets import EMPTY_HASH
 from sspr_gl.scene import Camera, load_scene
+from sspr_gl.tools import metrics
+from sspr_gl.view import mirror_matrix
 
 
 def written_mask(frame) -> np.ndarray:
@@ -102,75 +104,108 @@ STRETCHES = {"off": {"lr_stretch_intensity": 0.0}, "default": {},
              "strongest": {"lr_stretch_threshold": 0.0, "lr_stretch_intensity": 8.0}}
 
 
+def source_images(buffers, params, plane_y, forward_y):
+    """Where each RT texel's source mirrors to, in RT texels, float64 from the dumped depth and
+    matrices (mirror_math), LR stretch included; NaN over background."""
+    sources = rt_sources(buffers)
+    world = sources["world"]
+    homogeneous = np.concatenate([mirror(world, plane_y), np.ones(world.shape[:-1] + (1,))], axis=-1)
+    clip = homogeneous @ sources["clip_from_world"].T
+    ndc = clip[..., :2] / clip[..., 3:]
+    if params.lr_stretch_intensity > 0:
+        beyond = np.clip(np.abs(ndc[..., 0]) - params.lr_stretch_threshold, 0.0, 1.0)
+        height = world[..., 1] - plane_y
+        ndc[..., 0] *= 1.0 + np.maximum(height, 0.0) * max(-forward_y, 0.0) * beyond * params.lr_stretch_intensity
+    return (ndc * 0.5 + 0.5) * buffers["rt_size"], world
+
+
 @pytest.mark.parametrize("encoding", ENCODINGS)
 @pytest.mark.parametrize("scene_name", ["default", "hall"])
 @pytest.mark.parametrize("stretch", STRETCHES)
-def test_every_source_mirrors_back_to_where_it_was_written(ctx, renderers, scene_name, stretch, encoding):
+def test_every_source_mirrors_back_near_where_it_was_written(ctx, renderers, scene_name, stretch, encoding):
     """Decode each texel's source, redo the mirror projection (and the LR stretch) in float64 from
-    the dumped depth and matrices, and find the texel within one texel of it: the 2x2 footprint's
-    whole reach."""
+    the dumped depth and matrices, and find the texel within the reach of that source's
+    quadrilateral: half the step to its neighbours' images along each axis (the corners lie
+    between them), and one texel more for a crack Resolve fills from a neighbour."""
     renderer = renderers(scene_name)
     params = renderer.scene.params.replace(rt_scale=2, encoding=encoding, **STRETCHES[stretch])
     frame = renderer.render((240, 160), params, dump=True)
     buffers = frame.buffers
     written = np.argwhere(written_mask(frame))  # (row, column)
     assert len(written) > 100
-
-    sources = rt_sources(buffers)
+    images, world = source_images(buffers, params, frame.view.plane_y, -buffers["view"][2, 1])
     source = buffers["source"][written[:, 0], written[:, 1]]
-    world = sources["world"][source[:, 1], source[:, 0]]
-    assert np.isfinite(world).all(), "every written source must be a real surface point"
-    assert (world[:, 1] > frame.view.plane_y).all(), "sources at or under the plane are never written"
+    assert np.isfinite(world[source[:, 1], source[:, 0]]).all(), "every written source is a real surface point"
+    assert (world[source[:, 1], source[:, 0], 1] > frame.view.plane_y).all(), "no source at or under the plane"
 
-    mirrored = mirror(world, frame.view.plane_y)
-    clip = np.concatenate([mirrored, np.ones((len(world), 1))], axis=1) @ sources["clip_from_world"].T
-    ndc = clip[:, :2] / clip[:, 3:]
-    if params.lr_stretch_intensity > 0:
-        forward_y = -buffers["view"][2, 1]
-        beyond = np.clip(np.abs(ndc[:, 0]) - params.lr_stretch_threshold, 0.0, 1.0)
-        height = world[:, 1] - frame.view.plane_y
-        ndc[:, 0] *= 1.0 + height * max(-forward_y, 0.0) * beyond * params.lr_stretch_intensity
-    target = (ndc * 0.5 + 0.5) * frame.reflection_size
-    centre = written[:, ::-1] + 0.5
-    assert np.abs(target - centre).max() <= 1.0 + 1e-3
+    # The largest step to a neighbouring image, per axis, over the neighbours on either side.
+    padded = np.pad(images, ((1, 1), (1, 1), (0, 0)), constant_values=np.nan)
+    steps = []
+    for axis in (1, 0):  # x (columns), then y (rows)
+        forward = np.roll(padded, -1, axis=axis)[1:-1, 1:-1] - images
+        backward = images - np.roll(padded, 1, axis=axis)[1:-1, 1:-1]
+        steps.append(np.fmax(np.linalg.norm(forward, axis=-1), np.linalg.norm(backward, axis=-1)))
+    reach = 0.5 * (np.nan_to_num(steps[0], nan=1.0) + np.nan_to_num(steps[1], nan=1.0))
+    distance = np.linalg.norm(images[source[:, 1], source[:, 0]] - (written[:, ::-1] + 0.5), axis=-1)
+    assert (distance <= reach[source[:, 1], source[:, 0]] + 1.0 + 1e-3).all()
 
 
-def test_fade_in_the_hash_follows_the_source_position(ctx, renderers):
+@pytest.mark.parametrize("scene_name", ["default", "hall", "dense"])
+def test_each_texel_shows_the_point_the_ideal_mirror_shows(ctx, renderers, scene_name):
+    """At RT scale 1, on the floor pixels the main camera really sees (metrics.available_mask),
+    the source a texel shows is the world point the planar reference's mirror shows there: within
+    the pixel footprints that availability allows, bar a sliver at silhouettes, where a source's
+    square straddles the edge and which surface a texel shows is a matter of sub-pixel position."""
+    renderer = renderers(scene_name)
+    params = renderer.scene.params.replace(rt_scale=1, fade_vertical=0.0, fade_horizontal=0.0,
+                                           lr_stretch_intensity=0.0, noise_intensity=0.0)
+    size = (320, 180)
+    frame = renderer.render(size, params, dump=True)
+    truth = metrics.Truth.of(renderer, size, params)
+    filled = metrics.filled_mask(frame.buffers, size) & truth.available
+    assert filled.sum() > 500
+    source = frame.buffers["source"][filled]
+    shown = metrics.world_from_depth(frame.buffers["depth"], frame.view.clip_from_world)[source[:, 1], source[:, 0]]
+    seen = metrics.world_from_depth(truth.reference.buffers["mirror_depth"],
+                                    frame.view.clip_from_world @ mirror_matrix(frame.view.plane_y))[filled]
+    distance = np.linalg.norm(seen - np.asarray(frame.view.camera.position), axis=-1)
+    footprint = 2.0 * distance / (frame.view.clip_from_eye[1, 1] * size[1])
+    wrong = np.linalg.norm(shown - seen, axis=-1) > 3.0 * footprint
+    assert wrong.mean() <= 0.01, f"{wrong.sum()} of {filled.sum()} texels show another surface than the mirror"
+
+
+def test_the_fade_follows_the_source_position(ctx, renderers):
     renderer = renderers("default")
     params = renderer.scene.params.replace(fade_vertical=0.6, fade_horizontal=0.8, rt_scale=2)
     frame = renderer.render((200, 120), params, dump=True)
-    buffers = frame.buffers
-    written = buffers["hash"] != EMPTY_HASH
-    source = buffers["source"][written]
-    uv = (source + 0.5) / frame.reflection_size
+    written = frame.buffers["source"][..., 0] >= 0
+    uv = (frame.buffers["source"][written] + 0.5) / frame.reflection_size
     expected = (smoothstep(0.0, 0.6, 1.0 - uv[:, 1]) * smoothstep(0.0, 0.8, 1.0 - np.abs(uv[:, 0] * 2 - 1)))
-    fade = buffers["hash"][written] & 0xFF
-    assert np.abs(fade.astype(int) - np.round(expected * 255)).max() <= 1
-    assert fade.min() < fade.max(), "the fades must vary over the image for the test to mean anything"
-    alpha = buffers["reflection"][written][:, 3]
-    assert np.allclose(alpha, fade / 255.0, atol=1 / 255 + 1e-6)
+    alpha = frame.reflection[written][:, 3]
+    assert np.abs(alpha - expected).max() <= 1 / 255 + 1e-6
+    assert alpha.min() < alpha.max(), "the fades must vary over the image for the test to mean anything"
 
 
 def test_zero_fade_widths_give_full_alpha(ctx, renderers):
     renderer = renderers("hall")
     params = renderer.scene.params.replace(fade_vertical=0.0, fade_horizontal=0.0)
     frame = renderer.render((150, 101), params, dump=True)
-    written = frame.buffers["hash"] != EMPTY_HASH
+    written = frame.buffers["source"][..., 0] >= 0
     assert written.sum() > 100
-    assert np.all(frame.buffers["hash"][written] & 0xFF == 255)
     assert np.all(frame.reflection[written][:, 3] == 1.0)
 
 
 def test_resolve_reads_the_source_colour(ctx, renderers):
-    """The resolved colour is the scene colour at the decoded source, times the fade."""
+    """The resolved colour is the scene colour at the decoded source, times its fade."""
     renderer = renderers("default")
     params = renderer.scene.params.replace(rt_scale=1, fade_vertical=0.3)
     frame = renderer.render((160, 90), params, dump=True)
     buffers = frame.buffers
-    written = buffers["hash"] != EMPTY_HASH
+    written = buffers["source"][..., 0] >= 0
     source = buffers["source"][written]
     color = buffers["color"][source[:, 1], source[:, 0], :3]
-    fade = (buffers["hash"][written] & 0xFF) / 255.0
+    fade = smoothstep(0.0, 0.3, 1.0 - (source[:, 1] + 0.5) / frame.reflection_size[1]) * \
+        smoothstep(0.0, params.fade_horizontal, 1.0 - np.abs((source[:, 0] + 0.5) / frame.reflection_size[0] * 2 - 1))
     assert np.abs(buffers["reflection"][written][:, :3] - color * fade[:, None]).max() <= 1.5 / 255
 
 

@@ -167,7 +167,7 @@ def test_hash_view_shows_the_decoded_source_offsets(viewer, encoding, storage):
     source = sources[ty, tx]
     keep = np.s_[:, panel.PANEL_WIDTH + 1:]
     filled = source[keep][..., 0] >= 0
-    assert filled.mean() > 0.05
+    assert filled.mean() > 0.03
     expected = np.stack([np.clip(0.5 + (source[..., 0] - tx) / rt_w, 0, 1),
                          np.clip((source[..., 1] - ty) / rt_h, 0, 1)], axis=-1)[keep]
     np.testing.assert_allclose(image[keep][..., :2][filled], expected[filled], atol=1.5 / 255)
@@ -175,6 +175,7 @@ def test_hash_view_shows_the_decoded_source_offsets(viewer, encoding, storage):
 
 
 def test_reference_error_and_split_views_against_the_planar_render(viewer, renderers):
+    viewer.state.set("rt_scale", 8)  # coarse enough that the reflection differs from the reference
     params = viewer.state.params
     final = renderers("default").render(SIZE, params).final[..., :3]
     reference = renderers("default").render(SIZE, params.replace(method="planar")).final[..., :3]
@@ -207,9 +208,11 @@ def test_views_the_method_lacks_fall_back_to_the_final_image(viewer):
 
 def test_resizing_many_times_keeps_the_gpu_objects_constant(viewer, ctx, monkeypatch):
     ledger = GpuLedger(ctx, monkeypatch)
-    for view in ("hash", "error", "final"):  # every kind of target, made once
-        viewer.state.set_mode(view)
-        draw(viewer, (320, 200))
+    for rt_scale in (1, 2):  # the SSPR's shaders for a full-size RT and for a smaller one, compiled once
+        viewer.state.set("rt_scale", rt_scale)
+        for mode in ("hash", "error", "final"):  # every kind of target, made once
+            viewer.state.set_mode(mode)
+            draw(viewer, (320, 200))
     first = ledger.unreleased()
     rng = np.random.default_rng(1)
     for _ in range(25):

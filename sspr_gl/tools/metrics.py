@@ -129,13 +129,18 @@ def edge_mask(truth_reflection: np.ndarray) -> np.ndarray:
     return ndimage.binary_dilation(step, np.ones((2 * EDGE_REACH + 1,) * 2, bool)) if step.any() else step
 
 
-def filled_mask(reflection: np.ndarray, size: tuple[int, int]) -> np.ndarray:
-    """Full-size pixels whose nearest reflection texel holds anything (alpha > 0)."""
+def filled_mask(buffers: dict, size: tuple[int, int]) -> np.ndarray:
+    """Full-size pixels whose nearest reflection texel holds a reflection: it has any alpha, or
+    (where the method says which texels a source reached, as the SSPR's "source" does) a source
+    reached it, so that a texel a fade has taken to nothing is not counted a hole."""
     width, height = size
-    rt_height, rt_width = reflection.shape[:2]
+    written = buffers["reflection"][..., 3] > 0
+    if "source" in buffers:
+        written = written | (buffers["source"][..., 0] >= 0)
+    rt_height, rt_width = written.shape[:2]
     column = (np.arange(width) + 0.5) * rt_width // width
     row = (np.arange(height) + 0.5) * rt_height // height
-    return reflection[row.astype(int)][:, column.astype(int), 3] > 0
+    return written[row.astype(int)][:, column.astype(int)]
 
 
 def coverage(filled: np.ndarray, available: np.ndarray, floor: np.ndarray) -> dict:
@@ -252,7 +257,7 @@ def evaluate(frame: Frame, truth: Truth) -> tuple[dict, np.ndarray]:
     Returns the metrics and the FLIP heat map."""
     height, width = frame.final.shape[:2]
     reference = truth.reference
-    filled = filled_mask(frame.buffers["reflection"], (width, height))
+    filled = filled_mask(frame.buffers, (width, height))
     rmse_available, psnr_available = rmse_psnr(frame.final, reference.final, truth.available)
     rmse_floor, psnr_floor = rmse_psnr(frame.final, reference.final, truth.floor)
     ceiling = ceiling_scores(truth)

@@ -74,10 +74,11 @@ class Display:
 
     def _draw_hash(self, targets: SSPRTargets, size: tuple[int, int]):
         layout = targets.layout
-        if layout.variant not in self.hash_triangles:
-            program = shaders.program(self.ctx, "viewer_quad.vert", "viewer_hash.frag", layout.defines())
-            self.hash_triangles[layout.variant] = self.ctx.vertex_array(program, [])
-        triangle = self.hash_triangles[layout.variant]
+        variant = tuple(layout.projection_defines().values())
+        if variant not in self.hash_triangles:
+            program = shaders.program(self.ctx, "viewer_quad.vert", "viewer_hash.frag", layout.projection_defines())
+            self.hash_triangles[variant] = self.ctx.vertex_array(program, [])
+        triangle = self.hash_triangles[variant]
         set_uniforms(triangle.program, {"viewport_size": size, "rt_size": layout.size})
         targets.bind_projection()
         # The SSPR passes wrote it with image or buffer atomics; this reads it with loads.

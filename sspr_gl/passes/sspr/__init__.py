@@ -67,7 +67,7 @@ class SSPR:
                     self.pick.run(frame, self.targets, uniforms)
             self.ctx.memory_barrier(between_passes)
         with timer.measure("sspr_resolve"):
-            self.resolve.run(frame, self.targets, params)
+            self.resolve.run(frame, self.targets, params, view)
         self.ctx.memory_barrier(moderngl.TEXTURE_FETCH_BARRIER_BIT | moderngl.TEXTURE_UPDATE_BARRIER_BIT
                                 | moderngl.BUFFER_UPDATE_BARRIER_BIT)
         return self.targets.reflection

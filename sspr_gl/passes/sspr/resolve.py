@@ -12,6 +12,7 @@ import moderngl
 from ...gl.bindings import ImageUnit, TextureUnit
 from ...gl.uniforms import set_uniforms
 from ...params import Params
+from ...view import FrameView
 from ..compute import ShaderVariants, dispatch
 from ..targets import FrameTargets
 from .targets import SSPRTargets
@@ -21,10 +22,11 @@ class ResolvePass:
     def __init__(self, ctx: moderngl.Context):
         self.shaders = ShaderVariants(ctx, "sspr_resolve.comp")
 
-    def run(self, frame: FrameTargets, targets: SSPRTargets, params: Params):
+    def run(self, frame: FrameTargets, targets: SSPRTargets, params: Params, view: FrameView):
         shader = self.shaders(targets.layout.defines())
         set_uniforms(shader, {"rt_size": targets.size, "fade_vertical": params.fade_vertical,
-                              "fade_horizontal": params.fade_horizontal})
+                              "fade_horizontal": params.fade_horizontal,
+                              "down_clip": tuple(view.clip_from_world @ (0.0, -1.0, 0.0, 0.0))})
         frame.color.use(TextureUnit.SCENE_COLOR)
         targets.bind_projection()
         targets.reflection.bind_to_image(ImageUnit.OUTPUT, read=False, write=True)

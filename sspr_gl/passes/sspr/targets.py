@@ -31,14 +31,13 @@ class Layout:
     def layers(self) -> int:
         return 2 if self.encoding == "exact" else 1
 
-    def defines(self) -> dict[str, int]:
-        return {"ENCODING_EXACT": int(self.encoding == "exact"), "PROJECTION_SSBO": int(self.storage == "ssbo"),
-                "RT_IS_FULL_SIZE": int(self.full_size)}
+    def projection_defines(self) -> dict[str, int]:
+        """What a shader that reads the projection buffer (glsl/sspr_projection.glsl) is compiled for."""
+        return {"ENCODING_EXACT": int(self.encoding == "exact"), "PROJECTION_SSBO": int(self.storage == "ssbo")}
 
-    @property
-    def variant(self) -> tuple:
-        """What the shaders are compiled for (the size is a uniform)."""
-        return self.encoding, self.storage, self.full_size
+    def defines(self) -> dict[str, int]:
+        """What the SSPR passes are compiled for (the size is a uniform)."""
+        return {**self.projection_defines(), "RT_IS_FULL_SIZE": int(self.full_size)}
 
 
 def rt_size(size: tuple[int, int], rt_scale: int, encoding: str) -> tuple[int, int]:
