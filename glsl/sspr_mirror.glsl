@@ -153,6 +153,17 @@ vec2 flat_step(vec4 ndc_point, vec2 offset, vec2 centre, float height, ivec2 rt_
     return clip.w > 0.0 ? stretched_target(clip, height, rt_size) - centre : vec2(0.0);
 }
 
+bool left_of(vec2 a, vec2 b, vec2 point) {
+    return (b.x - a.x) * (point.y - a.y) - (b.y - a.y) * (point.x - a.x) > 0.0;
+}
+
+// Whether a texel centre lies inside the quadrilateral (negative area, as mirror_footprint keeps
+// them) or on its border: where two sources share an edge, both cover the texels on it and the
+// lower key wins.
+bool covers(vec2 c0, vec2 c1, vec2 c2, vec2 c3, vec2 point) {
+    return !(left_of(c0, c1, point) || left_of(c1, c2, point) || left_of(c2, c3, point) || left_of(c3, c0, point));
+}
+
 // False where the source reflects nothing: background, at or under the plane, an image behind the
 // camera, turned away from the mirror, or off the screen. Else its height and the corners of the
 // quadrilateral it covers, in target texels, in the order (-,-), (+,-), (+,+), (-,+) of source x
@@ -278,15 +289,4 @@ void cover_bounds(vec2 c0, vec2 c1, vec2 c2, vec2 c3, ivec2 rt_size, out ivec2 f
     first = max(ivec2(ceil(lowest - 0.5)), ivec2(0));
     last = min(ivec2(floor(highest - 0.5)), rt_size - 1);
     last = min(last, first + (MAX_COVER - 1));
-}
-
-bool left_of(vec2 a, vec2 b, vec2 point) {
-    return (b.x - a.x) * (point.y - a.y) - (b.y - a.y) * (point.x - a.x) > 0.0;
-}
-
-// Whether a texel centre lies inside the quadrilateral (negative area, as mirror_footprint keeps
-// them) or on its border: where two sources share an edge, both cover the texels on it and the
-// lower key wins.
-bool covers(vec2 c0, vec2 c1, vec2 c2, vec2 c3, vec2 point) {
-    return !(left_of(c0, c1, point) || left_of(c1, c2, point) || left_of(c2, c3, point) || left_of(c3, c0, point));
 }

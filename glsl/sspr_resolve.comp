@@ -11,8 +11,7 @@ layout(binding = TEXTURE_SCENE_COLOR) uniform sampler2D scene_color;           /
 // Clip coordinates of the world's down direction (a point at infinity): where a point's image moves
 // as the point rises, on the screen (its mirror image falls).
 uniform vec4 down_clip;
-// How many texels a hole looks for a filled one, toward what lies farther along the reflected ray.
-const int HOLE_MARCH = 2;
+uniform int hole_march;  // how many texels a hole looks for a filled one (resolve.py)
 layout(rgba8, binding = IMAGE_OUTPUT) uniform writeonly image2D reflection;   // RT size
 
 void main() {
@@ -31,7 +30,7 @@ void main() {
         vec2 away = (down_clip.xy - ndc * down_clip.w) * vec2(rt_size);
         if (dot(away, away) > 0.0) {
             away = normalize(away);
-            for (int k = 1; k <= HOLE_MARCH && winner == EMPTY_HASH; ++k) {
+            for (int k = 1; k <= hole_march && winner == EMPTY_HASH; ++k) {
                 ivec2 q = ivec2(floor(vec2(texel) + 0.5 + float(k) * away));
                 if (all(greaterThanEqual(q, ivec2(0))) && all(lessThan(q, rt_size))) {
                     winner = projection_load(q, PROJECTION_LAYERS - 1);

@@ -18,9 +18,13 @@ from sspr_gl.scene import load_scene
 @pytest.fixture(scope="session")
 def ctx():
     try:
-        return create_headless_context()
+        context = create_headless_context()
     except UserError as error:
         pytest.fail(f"no OpenGL 4.3 context: {error}")  # fail, never skip: the suite needs GL
+    # As moderngl's own tests do: GPU objects go when their Python objects are collected, so the
+    # renderers a test (a fuzz) makes do not pile up over the session.
+    context.gc_mode = "auto"
+    return context
 
 
 @pytest.fixture(autouse=True)

@@ -55,3 +55,48 @@ def polygon_mask(corners_px: np.ndarray, size: tuple[int, int]) -> np.ndarray:
     for a, b in zip(corners_px, following, strict=True):
         inside &= ((b[0] - a[0]) * (y - a[1]) - (b[1] - a[1]) * (x - a[0])) * orientation >= 0
     return inside
+
+
+def source_images(buffers: dict, params, plane_y: float, forward_y: float) -> tuple[np.ndarray, np.ndarray]:
+    """Where each RT texel's source mirrors to, in RT texels (h, w, 2), LR stretch included, and
+    its world point (h, w, 3); NaN over background."""
+    sources = rt_sources(buffers)
+    world = sources["world"]
+    homogeneous = np.concatenate([mirror(world, plane_y), np.ones(world.shape[:-1] + (1,))], axis=-1)
+    clip = homogeneous @ sources["clip_from_world"].T
+    ndc = clip[..., :2] / clip[..., 3:]
+    if params.lr_stretch_intensity > 0:
+        beyond = np.clip(np.abs(ndc[..., 0]) - params.lr_stretch_threshold, 0.0, 1.0)
+        height = world[..., 1] - plane_y
+        ndc[..., 0] *= 1.0 + np.maximum(height, 0.0) * max(-forward_y, 0.0) * beyond * params.lr_stretch_intensity
+    return (ndc * 0.5 + 0.5) * buffers["rt_size"], world
+
+
+def image_steps(images: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Per source, the longest and the shortest step (in RT texels) from its image to the images of
+    its neighbours along x and along y, over the sides that are geometry (NaN where neither is)."""
+    padded = np.pad(images, ((1, 1), (1, 1), (0, 0)), constant_values=np.nan)
+    longest, shortest = [], []
+    for axis in (1, 0):  # x (columns), then y (rows)
+        forward = np.linalg.norm(np.roll(padded, -1, axis=axis)[1:-1, 1:-1] - images, axis=-1)
+        backward = np.linalg.norm(images - np.roll(padded, 1, axis=axis)[1:-1, 1:-1], axis=-1)
+        longest.append(np.fmax(forward, backward))
+        shortest.append(np.fmin(forward, backward))
+    return np.stack(longest, -1), np.stack(shortest, -1)
+
+
+def footprint_reach(images: np.ndarray) -> np.ndarray:
+    """How far from its image a source's quadrilateral can reach, in RT texels: its corners are
+    interpolated from, or extrapolated by half a step toward, the images of its eight neighbours,
+    or where a corner's fourth source is off the surface, from the completion of the other three
+    (within twice the farthest neighbour's distance); 1.5 times the farthest of the eight holds
+    every case. One texel where no neighbour is geometry."""
+    padded = np.pad(images, ((1, 1), (1, 1), (0, 0)), constant_values=np.nan)
+    height, width = images.shape[:2]
+    farthest = np.full((height, width), np.nan)
+    for dy in (-1, 0, 1):
+        for dx in (-1, 0, 1):
+            if dx or dy:
+                neighbour = padded[1 + dy:1 + dy + height, 1 + dx:1 + dx + width]
+                farthest = np.fmax(farthest, np.linalg.norm(neighbour - images, axis=-1))
+    return 1.5 * np.nan_to_num(farthest, nan=1.0)

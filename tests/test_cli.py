@@ -158,7 +158,7 @@ def test_reference_flag_writes_the_reference_its_error_map_and_metrics(tmp_path)
     out = tmp_path / "out"
     result = run_sspr("render", "hall", "--out", out, "--size", "80x60", "--reference", "--set", "method=ssr")
     assert result.returncode == 0, result.stderr
-    assert sorted(p.name for p in out.iterdir()) == ["error.png", "final.png", "reference.png",
+    assert sorted(p.name for p in out.iterdir()) == ["ceiling.png", "error.png", "final.png", "reference.png",
                                                      "reflection.png", "render.json"]
     record = json.loads((out / "render.json").read_text())
     assert record["params"]["method"] == "ssr" and "ssr" in record["timing"]["passes_ms"]

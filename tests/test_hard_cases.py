@@ -8,10 +8,11 @@ import numpy as np
 import pytest
 from hypothesis import HealthCheck, example, given, settings
 from hypothesis import strategies as st
-from mirror_math import mirror, project, rt_sources
+from mirror_math import footprint_reach, image_steps, rt_sources, source_images
 
 from sspr_gl.frame import Renderer
 from sspr_gl.params import ENCODINGS, SPECS
+from sspr_gl.passes.sspr.resolve import HOLE_MARCH
 from sspr_gl.scene import Camera
 from sspr_gl.scene.loader import load_scene_text
 from sspr_gl.tools import hardcases
@@ -81,9 +82,15 @@ def test_exact_encoding_survives_camera_roll(results, roll):
 
 @pytest.mark.parametrize("encoding", ENCODINGS)
 def test_a_world_far_from_the_origin_reflects_as_one_at_it(results, encoding):
+    """At y = 10^5 float32 keeps vertex positions to 2^-7 units, so the scene itself is not the same
+    to the last bit there: the planar reference's own texels change by a few. The SSPR may change
+    by no more than that, relative, and a texel."""
     near = results["upright (baseline)", encoding]
     far = results["world far from the origin", encoding]
-    assert far["reflected_texels"] == near["reflected_texels"]
+    reference_change = abs(far["reference_texels"] - near["reference_texels"]) / near["reference_texels"]
+    assert reference_change < 1e-3, "the two scenes must be the same scene for the test to mean anything"
+    allowed = 2 * reference_change * near["reflected_texels"] + 1
+    assert abs(far["reflected_texels"] - near["reflected_texels"]) <= allowed
     assert abs(far["rmse_available"] - near["rmse_available"]) <= 0.002
 
 
@@ -142,15 +149,6 @@ def parameters():
 PLANE_MARGIN = 1e-5
 
 
-def stretched_targets(world, clip_from_world, plane_y, forward_y, params) -> np.ndarray:
-    """Where each source's mirror image lands, in RT uv, with the LR stretch: float64 numpy."""
-    clip = np.concatenate([mirror(world, plane_y), np.ones((len(world), 1))], axis=1) @ clip_from_world.T
-    ndc = clip[:, :2] / clip[:, 3:]
-    beyond = np.clip(np.abs(ndc[:, 0]) - params.lr_stretch_threshold, 0.0, 1.0)
-    ndc[:, 0] *= 1.0 + (world[:, 1] - plane_y) * max(-forward_y, 0.0) * beyond * params.lr_stretch_intensity
-    return ndc * 0.5 + 0.5
-
-
 @settings(max_examples=25, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
 @given(camera=cameras(), changes=parameters())
 # Views where sources lie on the plane itself (the PLANE_MARGIN cases hypothesis once found).
@@ -168,37 +166,48 @@ def test_any_view_mirrors_back_and_the_exact_pick_is_the_lowest(box_and_wall, ca
     written = np.argwhere(buffers["source"][..., 0] >= 0)  # (row, column)
     if not len(written):
         return
-    size = np.array(frame.reflection_size)
-    sources = rt_sources(buffers)
-    forward_y = camera.forward[1]
+    plane_y = frame.view.plane_y
+    images, world = source_images(buffers, params, plane_y, camera.forward[1])
     chosen = buffers["source"][written[:, 0], written[:, 1]]
-    world = sources["world"][chosen[:, 1], chosen[:, 0]]
-    assert np.isfinite(world).all() and (world[:, 1] > frame.view.plane_y - PLANE_MARGIN).all()
-    target = stretched_targets(world, sources["clip_from_world"], frame.view.plane_y, forward_y, params) * size
-    assert np.abs(target - (written[:, ::-1] + 0.5)).max() <= 2.0  # the footprint reaches one texel
+    assert np.isfinite(world[chosen[:, 1], chosen[:, 0]]).all()
+    assert (world[chosen[:, 1], chosen[:, 0], 1] > plane_y - PLANE_MARGIN).all()
+    # Each written texel lies within its source's reach (see test_sspr_geometry).
+    _, shortest = image_steps(images)
+    reach = footprint_reach(images)
+    distance = np.linalg.norm(images[chosen[:, 1], chosen[:, 0]] - (written[:, ::-1] + 0.5), axis=-1)
+    assert (distance <= reach[chosen[:, 1], chosen[:, 0]] + HOLE_MARCH + 1e-3).all()
 
     if params.encoding == "exact":
-        # Every source whose footprint surely covers a written texel (its mirror image inside the
-        # texel's reach by a margin float32 cannot undo) must be at least as high as the winner.
+        # A source facing the mirror whose image lands within a tenth of a texel of a texel's
+        # centre, on a surface its neighbours on every side continue, mapped nearly affinely, with
+        # a quadrilateral at least half a texel wide (so that it surely holds that centre), surely
+        # covers the texel: the winner there is no higher than it.
         heights = buffers["height"]
-        candidates = np.argwhere(np.isfinite(sources["world"][..., 1]))
-        cand_world = sources["world"][candidates[:, 0], candidates[:, 1]]
-        above = cand_world[:, 1] > frame.view.plane_y + PLANE_MARGIN  # surely reflected
-        cand_world = cand_world[above]
-        _, w = project(sources["clip_from_world"], mirror(cand_world, frame.view.plane_y))
-        in_front = w > 0
-        cand_world = cand_world[in_front]
-        cand_uv = stretched_targets(cand_world, sources["clip_from_world"], frame.view.plane_y, forward_y, params)
-        cand_target = cand_uv * size - 0.5
-        corner = np.floor(cand_target)
-        margin = 1e-3
-        safe = (np.all((cand_target - corner > margin) & (cand_target - corner < 1 - margin), axis=1)
-                & np.all((cand_uv > margin) & (cand_uv < 1 - margin), axis=1))  # Project keeps on-screen images
-        cand_height = cand_world[:, 1] - frame.view.plane_y
-        for dx in (0, 1):
-            for dy in (0, 1):
-                texel = (corner + [dx, dy]).astype(int)
-                inside = safe & np.all((texel >= 0) & (texel < size), axis=1)
-                winner = heights[texel[inside, 1], texel[inside, 0]]
-                assert (winner >= 0).all(), "a texel a source surely reaches is written"
-                assert (winner <= cand_height[inside] * (1 + 1e-5) + 1e-6).all()
+        size = np.array(frame.reflection_size)
+        height = world[..., 1] - plane_y
+        # Facing the mirror (positive width below): the mirror reverses orientation, so the image
+        # steps along source x and y turn clockwise (a surface turned away is behind what it shows).
+        padded = np.pad(images, ((1, 1), (1, 1), (0, 0)), constant_values=np.nan)
+        step_x = (padded[1:-1, 2:] - padded[1:-1, :-2]) / 2
+        step_y = (padded[2:, 1:-1] - padded[:-2, 1:-1]) / 2
+        with np.errstate(invalid="ignore"):
+            cross = step_x[..., 0] * step_y[..., 1] - step_x[..., 1] * step_y[..., 0]
+            # How wide the quadrilateral is across its longer side: a thin sliver (a surface the
+            # mirror sees edge-on) holds little around its source's image.
+            width = -cross / np.fmax(np.linalg.norm(step_x, axis=-1), np.linalg.norm(step_y, axis=-1))
+            # Where the mapping is nearly affine over the 3x3, the quadrilateral is nearly the
+            # parallelogram of the steps, centred on the source's image; where it bends (the LR
+            # stretch near the screen's sides, strong curvature) its corners need not surround it.
+            bend = np.fmax(np.linalg.norm(padded[1:-1, 2:] + padded[1:-1, :-2] - 2 * images, axis=-1),
+                           np.linalg.norm(padded[2:, 1:-1] + padded[:-2, 1:-1] - 2 * images, axis=-1))
+            twist = np.linalg.norm(padded[2:, 2:] - padded[2:, :-2] - padded[:-2, 2:] + padded[:-2, :-2], axis=-1) / 4
+            offset = images - np.floor(images) - 0.5
+            sure = (np.isfinite(images).all(axis=-1) & (np.abs(offset).max(axis=-1) < 0.1) & (width >= 0.5)
+                    & (np.fmax(bend, twist) < 0.05) & (np.nan_to_num(shortest, nan=0.0).min(axis=-1) >= 0.5)
+                    & (height > PLANE_MARGIN))
+        candidates = np.argwhere(sure)
+        texel = np.floor(images[sure]).astype(int)
+        inside = np.all((texel >= 0) & (texel < size), axis=1)
+        winner = heights[texel[inside, 1], texel[inside, 0]]
+        assert (winner >= 0).all(), "a texel a source surely covers is written"
+        assert (winner <= height[candidates[inside, 0], candidates[inside, 1]] * (1 + 1e-5) + 1e-6).all()

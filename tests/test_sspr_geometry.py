@@ -4,7 +4,7 @@ or from the scene's known geometry, never from another render."""
 
 import numpy as np
 import pytest
-from mirror_math import mirror, polygon_mask, project, rt_sources, smoothstep
+from mirror_math import footprint_reach, mirror, polygon_mask, project, rt_sources, smoothstep, source_images
 from scipy import ndimage
 from support import BOX_SCENE, FRONT_FACE, WALL
 
@@ -12,6 +12,7 @@ from sspr_gl.errors import UserError
 from sspr_gl.frame import Renderer
 from sspr_gl.params import ENCODINGS, PROJECTION_BUFFERS
 from sspr_gl.passes.sspr import rt_size
+from sspr_gl.passes.sspr.resolve import HOLE_MARCH
 from sspr_gl.passes.sspr.targets import EMPTY_HASH
 from sspr_gl.scene import Camera, load_scene
 from sspr_gl.tools import metrics
@@ -51,9 +52,13 @@ def test_box_reflects_to_its_mirror_image_within_one_texel(ctx, write_scene, siz
     assert not stray.any(), f"{stray.sum()} texels covered more than one texel from the mirror image"
     missed = ndimage.binary_erosion(expected, one_texel) & ~covered
     assert not missed.any(), f"{missed.sum()} texels inside the mirror image left empty"
-    # With the fades off, every covered texel is fully present.
+    # With the fades off, every covered texel is fully present; a texel no source reached shows a
+    # reflection only where Resolve fills a hole from a texel within its reach.
     assert np.all(frame.reflection[covered][:, 3] == 1.0)
-    assert np.all(frame.reflection[~covered] == 0.0)
+    shown = frame.reflection[..., 3] > 0
+    reach = np.ones((2 * HOLE_MARCH + 1,) * 2, bool)
+    assert not (shown & ~covered & ~ndimage.binary_dilation(covered, reach)).any()
+    assert np.all(frame.reflection[~shown] == 0.0)
 
 
 # Views that stress the numbers: a depth range of 10^7 (24-bit depth, reconstruction from a
@@ -104,29 +109,14 @@ STRETCHES = {"off": {"lr_stretch_intensity": 0.0}, "default": {},
              "strongest": {"lr_stretch_threshold": 0.0, "lr_stretch_intensity": 8.0}}
 
 
-def source_images(buffers, params, plane_y, forward_y):
-    """Where each RT texel's source mirrors to, in RT texels, float64 from the dumped depth and
-    matrices (mirror_math), LR stretch included; NaN over background."""
-    sources = rt_sources(buffers)
-    world = sources["world"]
-    homogeneous = np.concatenate([mirror(world, plane_y), np.ones(world.shape[:-1] + (1,))], axis=-1)
-    clip = homogeneous @ sources["clip_from_world"].T
-    ndc = clip[..., :2] / clip[..., 3:]
-    if params.lr_stretch_intensity > 0:
-        beyond = np.clip(np.abs(ndc[..., 0]) - params.lr_stretch_threshold, 0.0, 1.0)
-        height = world[..., 1] - plane_y
-        ndc[..., 0] *= 1.0 + np.maximum(height, 0.0) * max(-forward_y, 0.0) * beyond * params.lr_stretch_intensity
-    return (ndc * 0.5 + 0.5) * buffers["rt_size"], world
-
-
 @pytest.mark.parametrize("encoding", ENCODINGS)
 @pytest.mark.parametrize("scene_name", ["default", "hall"])
 @pytest.mark.parametrize("stretch", STRETCHES)
 def test_every_source_mirrors_back_near_where_it_was_written(ctx, renderers, scene_name, stretch, encoding):
     """Decode each texel's source, redo the mirror projection (and the LR stretch) in float64 from
     the dumped depth and matrices, and find the texel within the reach of that source's
-    quadrilateral: half the step to its neighbours' images along each axis (the corners lie
-    between them), and one texel more for a crack Resolve fills from a neighbour."""
+    quadrilateral (mirror_math.footprint_reach), and the texels more a hole Resolve fills from
+    a neighbour may be away."""
     renderer = renderers(scene_name)
     params = renderer.scene.params.replace(rt_scale=2, encoding=encoding, **STRETCHES[stretch])
     frame = renderer.render((240, 160), params, dump=True)
@@ -138,16 +128,9 @@ def test_every_source_mirrors_back_near_where_it_was_written(ctx, renderers, sce
     assert np.isfinite(world[source[:, 1], source[:, 0]]).all(), "every written source is a real surface point"
     assert (world[source[:, 1], source[:, 0], 1] > frame.view.plane_y).all(), "no source at or under the plane"
 
-    # The largest step to a neighbouring image, per axis, over the neighbours on either side.
-    padded = np.pad(images, ((1, 1), (1, 1), (0, 0)), constant_values=np.nan)
-    steps = []
-    for axis in (1, 0):  # x (columns), then y (rows)
-        forward = np.roll(padded, -1, axis=axis)[1:-1, 1:-1] - images
-        backward = images - np.roll(padded, 1, axis=axis)[1:-1, 1:-1]
-        steps.append(np.fmax(np.linalg.norm(forward, axis=-1), np.linalg.norm(backward, axis=-1)))
-    reach = 0.5 * (np.nan_to_num(steps[0], nan=1.0) + np.nan_to_num(steps[1], nan=1.0))
+    reach = footprint_reach(images)
     distance = np.linalg.norm(images[source[:, 1], source[:, 0]] - (written[:, ::-1] + 0.5), axis=-1)
-    assert (distance <= reach[source[:, 1], source[:, 0]] + 1.0 + 1e-3).all()
+    assert (distance <= reach[source[:, 1], source[:, 0]] + HOLE_MARCH + 1e-3).all()
 
 
 @pytest.mark.parametrize("scene_name", ["default", "hall", "dense"])
@@ -162,7 +145,7 @@ def test_each_texel_shows_the_point_the_ideal_mirror_shows(ctx, renderers, scene
     size = (320, 180)
     frame = renderer.render(size, params, dump=True)
     truth = metrics.Truth.of(renderer, size, params)
-    filled = metrics.filled_mask(frame.buffers, size) & truth.available
+    filled = (frame.buffers["source"][..., 0] >= 0) & truth.available  # RT scale 1: texels are pixels
     assert filled.sum() > 500
     source = frame.buffers["source"][filled]
     shown = metrics.world_from_depth(frame.buffers["depth"], frame.view.clip_from_world)[source[:, 1], source[:, 0]]

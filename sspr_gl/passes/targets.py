@@ -6,6 +6,7 @@ import math
 import moderngl
 
 from ..gl.depth import float_depth_texture
+from ..gl.framebuffers import framebuffer
 
 
 class FrameTargets:
@@ -19,10 +20,7 @@ class FrameTargets:
         self.color.filter = (moderngl.LINEAR, moderngl.LINEAR)
         self.color.repeat_x = self.color.repeat_y = False
         self.depth = float_depth_texture(ctx, size)
-        self.framebuffer = ctx.framebuffer(color_attachments=[self.color], depth_attachment=self.depth)
-        # moderngl re-binds the current framebuffer after making one, so the current one must
-        # never be a released one: bind this one now, and the targets it replaces can go.
-        self.framebuffer.use()
+        self.framebuffer = framebuffer(ctx, [self.color], self.depth)
 
     def release(self):
         for resource in (self.framebuffer, self.color, self.depth):

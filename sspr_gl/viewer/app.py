@@ -19,6 +19,7 @@ from imgui_bundle import imgui
 from .. import resources
 from ..errors import UserError
 from ..frame import Renderer
+from ..gl.framebuffers import framebuffer
 from ..gl.readback import read_rgba
 from ..output import write_outputs, write_png
 from ..passes.targets import remade
@@ -40,8 +41,7 @@ class Canvas:
     def __init__(self, ctx: moderngl.Context, size: tuple[int, int]):
         self.size = size
         self.color = ctx.texture(size, 4)
-        self.framebuffer = ctx.framebuffer(color_attachments=[self.color])
-        self.framebuffer.use()  # as FrameTargets does: the current framebuffer is never a released one
+        self.framebuffer = framebuffer(ctx, [self.color])
 
     def release(self):
         self.framebuffer.release()

@@ -17,6 +17,11 @@ from ..compute import ShaderVariants, dispatch
 from ..targets import FrameTargets
 from .targets import SSPRTargets
 
+# How many texels a hole looks for a filled one (glsl/sspr_resolve.comp). Two hold the sliver an RT
+# coarser than the screen leaves between an object and its reflection; the gap to the ceiling and
+# the holes came out the same with four (docs/design.md).
+HOLE_MARCH = 2
+
 
 class ResolvePass:
     def __init__(self, ctx: moderngl.Context):
@@ -26,7 +31,8 @@ class ResolvePass:
         shader = self.shaders(targets.layout.defines())
         set_uniforms(shader, {"rt_size": targets.size, "fade_vertical": params.fade_vertical,
                               "fade_horizontal": params.fade_horizontal,
-                              "down_clip": tuple(view.clip_from_world @ (0.0, -1.0, 0.0, 0.0))})
+                              "down_clip": tuple(view.clip_from_world @ (0.0, -1.0, 0.0, 0.0)),
+                              "hole_march": HOLE_MARCH})
         frame.color.use(TextureUnit.SCENE_COLOR)
         targets.bind_projection()
         targets.reflection.bind_to_image(ImageUnit.OUTPUT, read=False, write=True)
