@@ -2,7 +2,7 @@
 // The viewer's decoded-hash view: for each RT texel of the SSPR projection buffer, where its
 // winning source is, as colours. red = horizontal offset (source - target) / RT width, 0.5 = none;
 // green = vertical offset / RT height (sources lie above their reflection); blue = 1 where a source
-// reached the texel; black = no source reached it (a hole, or what Resolve fills as a crack).
+// reached the texel; black = no source reached it (a hole: Resolve fills it by its march).
 // Compiled per encoding and storage, as the SSPR passes are.
 #include "sspr_hash.glsl"
 #include "sspr_projection.glsl"

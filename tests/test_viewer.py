@@ -16,9 +16,11 @@ from sspr_gl.gl.memory import held_memory
 from sspr_gl.gl.readback import read_rgba
 from sspr_gl.params import SPECS
 from sspr_gl.scene import load_scene
+from sspr_gl.tools.ceiling import CeilingReflection
 from sspr_gl.viewer import panel
 from sspr_gl.viewer.app import Viewer
 from sspr_gl.viewer.camera_rig import CameraRig
+from sspr_gl.viewer.display import CEILING_FILTER
 from sspr_gl.viewer.state import DISPLAY_MODES, ViewerState
 
 SIZE = (800, 300)
@@ -196,6 +198,39 @@ def test_reference_error_and_split_views_against_the_planar_render(viewer, rende
     assert error[differs].mean() > 5 * error[~differs].mean()
     viewer.state.set("method", "planar")  # the reference against itself: no error anywhere
     assert scene_part(draw(viewer)).max() < 0.02
+
+
+def test_ceiling_views_show_the_ceiling_and_its_error_against_the_planar_render(viewer, renderers):
+    renderer = renderers("default")
+    params = viewer.state.params
+    ceiling = CeilingReflection(renderer.ctx, renderer.scene_pass, CEILING_FILTER)
+    truth = renderer.render(SIZE, params, method=ceiling).final[..., :3]
+    reference = renderer.render(SIZE, params.replace(method="planar")).final[..., :3]
+    ceiling.release_targets()
+    viewer.state.set_mode("ceiling")
+    np.testing.assert_array_equal(scene_part(draw(viewer)), scene_part(truth))
+
+    viewer.state.set_mode("ceiling_error")
+    error = scene_part(draw(viewer))
+    differs = np.abs(scene_part(truth) - scene_part(reference)).max(axis=-1) > 0.05
+    assert 0.001 < differs.mean() < 0.5  # what the main camera never saw (behind the objects) differs
+    assert error[differs].mean() > 5 * error[~differs].mean()
+
+
+def test_leaving_the_ceiling_views_frees_their_memory(viewer):
+    def holding():
+        display = viewer.display
+        ceiling = display.ceiling_method
+        return [*held_memory(display), *(held_memory(ceiling) + held_memory(ceiling.mirror) if ceiling else [])]
+
+    draw(viewer, (320, 200))
+    assert holding() == []
+    viewer.state.set_mode("ceiling_error")
+    draw(viewer, (320, 200))
+    assert {"reference", "ceiling", "reflection", "targets.depth"} <= {row["name"] for row in holding()}
+    viewer.state.set_mode("final")
+    draw(viewer, (320, 200))
+    assert holding() == []
 
 
 def test_views_the_method_lacks_fall_back_to_the_final_image(viewer):

@@ -7,7 +7,10 @@ Writes: the whole of the given framebuffer.
 
 Modes (state.DISPLAY_MODES): the final image; the reflection alone (unpremultiplied); the decoded
 hash; and, drawn only while one of them is on, the planar reference, the error heat map against
-it (per pixel on the GPU: tools/metrics.py's FLIP is far too slow per frame) and the split screen.
+it (per pixel on the GPU: tools/metrics.py's FLIP is far too slow per frame), the split screen,
+the ceiling (the best any screen-space method could show from this frame's colour) and the
+ceiling's own error against the reference: what no screen-space method can get right. Where the
+method's error view is bright and the ceiling's is dark, the method is at fault.
 """
 
 from __future__ import annotations
@@ -21,10 +24,17 @@ from ..gl.uniforms import set_uniforms
 from ..passes.sspr import SSPRTargets
 from ..passes.targets import remade
 from ..timing import NoTimer
-from .state import NEEDS_REFERENCE, ViewerState
+from ..tools.ceiling import CeilingReflection
+from .state import NEEDS_CEILING, NEEDS_REFERENCE, ViewerState
 
 SHOW = {"image": 0, "unpremultiply": 1, "split": 2, "error": 3}  # glsl/viewer_show.frag
 ERROR_FULL_SCALE = 0.25  # RGB distance (0 .. 1) at the top of the heat map's ramp
+CEILING_FILTER = "nearest"  # the metrics report the better of the two; nearest is, nearly always
+
+
+def released(texture: moderngl.Texture | None) -> None:
+    if texture is not None:
+        texture.release()
 
 
 def sspr_targets(renderer: Renderer) -> SSPRTargets:
@@ -41,6 +51,8 @@ class Display:
         self.show_triangle = ctx.vertex_array(self.show_program, [])
         self.hash_triangles = {}  # per encoding and storage, each made on first use
         self.reference: moderngl.Texture | None = None  # the planar final image, made on first use
+        self.ceiling: moderngl.Texture | None = None    # the ceiling's final image, made on first use
+        self.ceiling_method: CeilingReflection | None = None  # for the renderer shown last
 
     def draw(self, renderer: Renderer, state: ViewerState, framebuffer: moderngl.Framebuffer, timer):
         """Render the frame at the framebuffer's size and show the state's display mode in it."""
@@ -51,6 +63,14 @@ class Display:
             renderer.draw(size, state.params.replace(method="planar"), state.camera, timer=NoTimer())
             self.reference = remade(self.reference, size, lambda size: self.ctx.texture(size, 4))
             self.ctx.copy_framebuffer(self.reference, renderer.targets.framebuffer)
+        else:
+            self.reference = released(self.reference)
+        if mode in NEEDS_CEILING:
+            renderer.draw(size, state.params, state.camera, timer=NoTimer(), method=self._ceiling_of(renderer))
+            self.ceiling = remade(self.ceiling, size, lambda size: self.ctx.texture(size, 4))
+            self.ctx.copy_framebuffer(self.ceiling, renderer.targets.framebuffer)
+        else:
+            self._release_ceiling()
         renderer.draw(size, state.params, state.camera, timer=timer)
         final = renderer.targets.color
 
@@ -65,12 +85,26 @@ class Display:
             "reference": (self.reference, None, "image"),
             "error": (final, self.reference, "error"),
             "split": (final, self.reference, "split"),
+            "ceiling": (self.ceiling, None, "image"),
+            "ceiling_error": (self.ceiling, self.reference, "error"),
         }[mode]
         image.use(TextureUnit.SHOWN)
         if other is not None:
             other.use(TextureUnit.SHOWN_OTHER)
         set_uniforms(self.show_program, {"show": SHOW[show], "viewport_size": size})
         self.show_triangle.render(moderngl.TRIANGLES, vertices=3)
+
+    def _ceiling_of(self, renderer: Renderer) -> CeilingReflection:
+        if self.ceiling_method is None or self.ceiling_method.mirror.scene_pass is not renderer.scene_pass:
+            self._release_ceiling()  # another scene's
+            self.ceiling_method = CeilingReflection(self.ctx, renderer.scene_pass, CEILING_FILTER)
+        return self.ceiling_method
+
+    def _release_ceiling(self) -> None:
+        """Out of the ceiling views the ceiling holds no memory (its shaders stay, as a method's do)."""
+        if self.ceiling_method is not None:
+            self.ceiling_method.release_targets()
+        self.ceiling = released(self.ceiling)
 
     def _draw_hash(self, targets: SSPRTargets, size: tuple[int, int]):
         layout = targets.layout

@@ -24,8 +24,11 @@ DISPLAY_MODES = {
     "reference": "Planar reference",
     "error": "Error vs planar",
     "split": "Split: method | planar",
+    "ceiling": "Ceiling (best from this colour)",
+    "ceiling_error": "Ceiling's error vs planar",
 }
-NEEDS_REFERENCE = ("reference", "error", "split")  # the modes that render the planar reference too
+NEEDS_CEILING = ("ceiling", "ceiling_error")  # the modes that render the ceiling (tools/ceiling.py) too
+NEEDS_REFERENCE = ("reference", "error", "split", "ceiling_error")  # ... and the planar reference
 
 
 @dataclasses.dataclass
