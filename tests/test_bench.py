@@ -25,6 +25,15 @@ def test_quick_bench_writes_report_results_and_plots(tmp_path):
         assert 0 <= row["metrics"]["coverage"] <= 1
     planar = next(row for row in data["results"] if row["method"] == "planar")
     assert planar["metrics"]["rmse_floor"] == 0.0  # the reference measured against itself
+    for row in data["results"]:
+        m = row["metrics"]
+        if m["gap_db"] is not None:
+            assert m["gap_db"] == m["ceiling"]["psnr_available"] - m["psnr_available"]
+
+    # Nothing hidden: every method but the truth, at the first size, with the hiding settings off.
+    hidden = data["nothing_hidden"]
+    assert [row["label"] for row in hidden] == [label for label in labels if label != "planar"]
+    assert all(row["metrics"]["classes"].keys() == {"holes", "edges", "interior"} for row in hidden)
     triangles = sorted({row["triangles"] for row in data["triangle_scaling"]})
     assert triangles[0] < 20_000 and triangles[-1] > 200_000
     assert len(data["resolution_scaling"]) == 9
@@ -45,9 +54,10 @@ def test_quick_bench_writes_report_results_and_plots(tmp_path):
 
     report = (out / "report.md").read_text()
     assert data["device"]["GL_RENDERER"] in report and data["clock"] in report
-    assert report.count("| default | 48x32 |") == len(labels) + len(sspr_rows) + 1 + len(data["cpu_side"])
-    for section in ("## Against the bandwidth baseline", "## GPU memory", "SSPR cheaper than planar",
-                    "rt_scale 2 ns/texel", "## CPU side per frame"):
+    assert report.count("| default | 48x32 |") == (len(labels) + len(hidden) + 1 + len(sspr_rows) + 1
+                                                   + len(data["cpu_side"]))
+    for section in ("## Gap to the ceiling, nothing hidden", "## Against the bandwidth baseline", "## GPU memory",
+                    "SSPR cheaper than planar", "rt_scale 2 ns/texel", "## CPU side per frame"):
         assert section in report
     for name in ("speed_vs_error.png", "scaling.png"):
         with Image.open(out / name) as image:

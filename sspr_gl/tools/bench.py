@@ -7,7 +7,10 @@ timed SSPR frame it times the bandwidth baseline (tools/bandwidth_baseline.py) a
 size. Then it measures how the reflection's cost grows with the triangle count at every size
 (SSPR's should stay flat, the planar re-render's should grow; where they cross), with the
 resolution (cost per pixel), and what a frame costs the CPU in Python
-(timing.cpu_side_per_frame).
+(timing.cpu_side_per_frame). Every error is also set beside the ceiling's (tools/ceiling.py: what
+no screen-space method can beat from the same colour image), and a section measures each method
+with nothing hidden (metrics.NOTHING_HIDDEN: no bump, fades or stretch), where its gap to the
+ceiling and the classes of its error (holes, edges, interior) are its reconstruction's alone.
 
 Times are per pass, with the clock that is right for the device (timing.py): warm-up frames
 first, then the median of the timed runs. Every report names the device and the clock.
@@ -112,9 +115,9 @@ def run(ctx, plan: Plan, command: str, interruption: report.Interruption) -> dic
     data = report.run_data("sspr bench", renderer_info(ctx), timer_for(ctx).clock, command)
     data.update({"warmup_frames": plan.warmup, "timed_runs": plan.runs, "statistic": "median per pass",
                  "reference": "planar reflection at full size", "results": [], "triangle_scaling": [],
-                 "crossover": [], "resolution_scaling": [], "cpu_side": []})
+                 "nothing_hidden": [], "crossover": [], "resolution_scaling": [], "cpu_side": []})
     configs, scaling_configs = configurations(), default_configurations()
-    jobs = (len(plan.scenes) * len(plan.sizes) * len(configs)
+    jobs = (len(plan.scenes) * len(plan.sizes) * len(configs) + len(plan.scenes) * len(_hiding_configs(configs))
             + len(plan.sphere_subdivisions) * len(plan.sizes) * len(scaling_configs)
             + len(plan.resolution_series) * len(scaling_configs)
             + len(plan.cpu_sizes) * len(scaling_configs))
@@ -131,6 +134,7 @@ def run(ctx, plan: Plan, command: str, interruption: report.Interruption) -> dic
 
         try:
             _speed_against_error(ctx, plan, configs, data["results"], step)
+            _nothing_hidden(ctx, plan, _hiding_configs(configs), data["nothing_hidden"], step)
             _triangle_scaling(ctx, plan, scaling_configs, data["triangle_scaling"], step)
             data["crossover"] = crossovers(data["triangle_scaling"])
             _resolution_scaling(ctx, plan, scaling_configs, data["resolution_scaling"], step)
@@ -159,6 +163,27 @@ def _speed_against_error(ctx, plan: Plan, configs, rows: list, step) -> None:
                              "rt_size": list(frame.reflection_size), "metrics": scores,
                              "memory": memory_of(renderer, config["method"])})
     baseline.release()
+
+
+def _hiding_configs(configs) -> list[dict]:
+    """The configurations whose error depends on what they reconstruct: every one but the truth's."""
+    return [config for config in configs if config["method"] != "planar"]
+
+
+def _nothing_hidden(ctx, plan: Plan, configs, rows: list, step) -> None:
+    """Each configuration's error with metrics.NOTHING_HIDDEN, at the first size (untimed: the
+    settings it turns off are uniforms of the same passes)."""
+    size = plan.sizes[0]
+    for scene_name in plan.scenes:
+        renderer = Renderer(ctx, load_scene(scene_name))
+        truth = None
+        for config in configs:
+            step(f"{scene_name} {size[0]}x{size[1]} {config['label']}, nothing hidden")
+            params = renderer.scene.params.replace(method=config["method"], **config["settings"],
+                                                   **metrics.NOTHING_HIDDEN)
+            frame = renderer.render(size, params, dump=True)
+            scores, _, truth = metrics.against_reference(renderer, frame, truth)
+            rows.append({"scene": scene_name, "size": list(size), **config, "metrics": scores})
 
 
 def _triangle_scaling(ctx, plan: Plan, configs, rows: list, step) -> None:
@@ -262,22 +287,54 @@ def report_markdown(data: dict) -> str:
         f"Truth: {data['reference']}; errors on the final image, RMSE/PSNR over the *available* floor pixels "
         "(what a screen-space method can know) and over the whole floor"])
     lines += ["## Speed against error", ""]
+    lines += ["With each scene's own settings (its fades, stretch and bump: what a user sees). *Ceiling*: the "
+              "PSNR of the ceiling on the same pixels (the best a screen-space method can do from this "
+              "colour image); *gap*: the ceiling's PSNR minus the method's.", ""]
     lines += markdown_table(
-        ["scene", "size", "method", "reflection ms", "frame ms", "coverage", "holes", "leak", "RMSE avail",
-         "PSNR avail", "RMSE floor", "FLIP", "SSIM"],
+        ["scene", "size", "method", "reflection ms", "frame ms", "holes", "leak", "RMSE avail", "PSNR avail",
+         "ceiling dB", "gap dB", "RMSE floor", "FLIP", "SSIM"],
         ([row["scene"], _size(row["size"]), row["label"], table_number(row["reflection_ms"], 2),
           table_number(row["frame_ms"], 2), *_metric_cells(row["metrics"])] for row in data["results"]),
         numeric_from=3)
     lines += ["![speed against error](speed_vs_error.png)", ""]
-    lines += _baseline_section(data) + _memory_section(data) + _triangle_section(data)
+    lines += _nothing_hidden_section(data) + _baseline_section(data) + _memory_section(data) + _triangle_section(data)
     lines += _resolution_section(data) + ["![scaling](scaling.png)", ""] + _cpu_section(data)
     return "\n".join(lines)
 
 
 def _metric_cells(m: dict) -> list[str]:
-    return [table_number(m["coverage"]), table_number(m["holes"]), table_number(m["leak"]),
-            table_number(m["rmse_available"], 4), table_number(m["psnr_available"], 1),
-            table_number(m["rmse_floor"], 4), table_number(m["flip"], 4), table_number(m["ssim"])]
+    return [table_number(m["holes"]), table_number(m["leak"]), table_number(m["rmse_available"], 4),
+            table_number(m["psnr_available"], 1), table_number(m["ceiling"]["psnr_available"], 1),
+            table_number(m["gap_db"], 1), table_number(m["rmse_floor"], 4), table_number(m["flip"], 4),
+            table_number(m["ssim"])]
+
+
+def _class_cells(classes: dict) -> list[str]:
+    return [f"{table_number(classes[name]['rmse'], 4)} ({table_number(classes[name]['share'], 2)})"
+            for name in metrics.ERROR_CLASSES]
+
+
+def _nothing_hidden_section(data: dict) -> list[str]:
+    if not data["nothing_hidden"]:
+        return []
+    lines = ["## Gap to the ceiling, nothing hidden", "",
+             "Each method with " + ", ".join(f"{name} = {value:g}" for name, value in metrics.NOTHING_HIDDEN.items())
+             + ": what remains is its reconstruction's. The error on the available pixels split into "
+             "holes (left empty), edges (within a few pixels of a step in the truth) and interior, as "
+             "RMSE (share of the squared error); the ceiling's row is the same split of its own error.", ""]
+    rows = []
+    for (scene, size), group in _grouped_by(data["nothing_hidden"], lambda row: (row["scene"], tuple(row["size"]))):
+        ceiling = group[0]["metrics"]["ceiling"]
+        rows.append([scene, _size(size), f"ceiling ({ceiling['filter']})", "-",
+                     table_number(ceiling["psnr_available"], 1), "-", *_class_cells(ceiling["classes"])])
+        for row in group:
+            m = row["metrics"]
+            rows.append([scene, _size(size), row["label"], table_number(m["holes"]),
+                         table_number(m["psnr_available"], 1), table_number(m["gap_db"], 1),
+                         *_class_cells(m["classes"])])
+    return lines + markdown_table(["scene", "size", "method", "holes", "PSNR avail", "gap dB",
+                                   *(f"{name} RMSE (share)" for name in metrics.ERROR_CLASSES)],
+                                  rows, numeric_from=3) + [""]
 
 
 def _baseline_section(data: dict) -> list[str]:
@@ -376,7 +433,8 @@ def _labels(rows):
 
 def plot_speed_vs_error(data: dict, path: Path):
     """One panel per scene and size: each configuration's reflection time against its error on
-    the available floor pixels, the Pareto view to tune by (down and left is better)."""
+    the available floor pixels, the Pareto view to tune by (down and left is better), and the
+    ceiling's error as a line no screen-space method can go under."""
     scenes = list(dict.fromkeys(row["scene"] for row in data["results"])) or ["(none measured)"]
     sizes = list(dict.fromkeys(tuple(row["size"]) for row in data["results"])) or [(0, 0)]
     figure = Figure(figsize=(max(4.2 * len(sizes), 7.0), 3.4 * len(scenes) + 0.8))
@@ -391,6 +449,11 @@ def plot_speed_vs_error(data: dict, path: Path):
                      edgecolor="black", linewidth=0.5, label=row["method"])
         axes.annotate(row["label"].replace(" rt_scale=", " rt").replace(" ssr_", " "),
                       (row["reflection_ms"], error), textcoords="offset points", xytext=(4, 3), fontsize=7)
+    for (scene, size), rows in _grouped_by(data["results"], lambda row: (row["scene"], tuple(row["size"]))):
+        ceiling = rows[0]["metrics"]["ceiling"]["rmse_available"]
+        if ceiling is not None:  # the same truth for every row of a scene and size
+            panels[scenes.index(scene)][sizes.index(size)].axhline(ceiling, color="0.4", linestyle="--",
+                                                                    linewidth=1, label="ceiling")
     for r, scene in enumerate(scenes):
         for c, size in enumerate(sizes):
             axes = panels[r][c]

@@ -47,6 +47,9 @@ from ..view import FrameView, mirror_matrix
 from .ceiling import FILTERS, CeilingReflection
 
 AVAILABLE_FOOTPRINTS = 1.5
+# The settings that move or hide content on purpose (the bump's offsets, the border fades, the
+# LR stretch) off: where a method's own reconstruction is measured, as in the ceiling's gap.
+NOTHING_HIDDEN = {"noise_intensity": 0.0, "fade_vertical": 0.0, "fade_horizontal": 0.0, "lr_stretch_intensity": 0.0}
 EDGE_STEP = 0.05
 EDGE_REACH = 2
 ERROR_CLASSES = ("holes", "edges", "interior")
