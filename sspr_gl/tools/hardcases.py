@@ -181,21 +181,23 @@ def report_markdown(data: dict) -> str:
     why = {case.name: case.why for case in CASES}
     lines = report.header_lines(data, [
         "Each case is rendered in both encodings and measured against the planar reference "
-        "(docs/reference.md, metrics): coverage and holes are fractions of the *available* floor "
-        "pixels (those a screen-space method can get right), RMSE is over the available pixels of the "
-        "final image, FLIP over the whole image. Cases that must reflect nothing show the number of "
-        "reflected texels."])
+        "(docs/reference.md, metrics): holes are the fraction of the *available* floor "
+        "pixels (those a screen-space method can get right), RMSE and PSNR are over the available pixels "
+        "of the final image, the ceiling's PSNR on the same pixels (the best a screen-space method can do "
+        "from the case's colour image) and the gap (the ceiling's PSNR minus the method's) beside them, "
+        "FLIP over the whole image. Cases that must reflect nothing show the number of reflected texels."])
     rows = []
     for result in data["results"]:
         if "refused" in result:
-            rows.append([result["case"], result["encoding"], f"refused: {result['refused']}", "", "", "", "",
+            rows.append([result["case"], result["encoding"], f"refused: {result['refused']}", "", "", "", "", "",
                          why[result["case"]]])
         else:
-            rows.append([result["case"], result["encoding"], table_number(result["coverage"]),
-                         table_number(result["holes"]), table_number(result["rmse_available"], 4),
+            rows.append([result["case"], result["encoding"], table_number(result["holes"]),
+                         table_number(result["rmse_available"], 4), table_number(result["psnr_available"], 1),
+                         table_number(result["ceiling"]["psnr_available"], 1), table_number(result["gap_db"], 1),
                          table_number(result["flip"], 4), result["reflected_texels"], why[result["case"]]])
-    lines += markdown_table(["case", "encoding", "coverage", "holes", "RMSE available", "FLIP", "reflected texels",
-                             "why it is hard"], rows)
+    lines += markdown_table(["case", "encoding", "holes", "RMSE available", "PSNR available", "ceiling dB", "gap dB",
+                             "FLIP", "reflected texels", "why it is hard"], rows)
     return "\n".join(lines)
 
 
