@@ -31,7 +31,7 @@ uniform float camera_height;        // camera y - plane y, > 0 (Project does not
 uniform float camera_forward_y;
 uniform float lr_stretch_threshold;
 uniform float lr_stretch_intensity;
-uniform float min_height_per_distance;  // sources lower than this times their distance are on the plane
+uniform float min_height_per_distance;  // sources lower than this times their view depth are on the plane
 
 // Two neighbouring sources lie on one continuous surface when both are geometry, their depths
 // (reversed-Z: affine in screen space on a plane, and its relative step that of the distance)
@@ -190,8 +190,9 @@ bool mirror_footprint(ivec2 source, ivec2 rt_size, out float height, out vec2 c0
     if (is_background(depth)) return false;
     vec4 ndc_point = vec4(xs.y, ys.y, depth, 1.0);
     height = height_above_plane(ndc_point);
-    // At or under the plane no mirror shows it; a hair above it (float32 rebuilds a point on the
-    // plane that far from the eye with about this error), it would only reflect onto itself.
+    // At or under the plane no mirror shows it; a hair above it (a small fraction of a texel's
+    // footprint there: geometry lying in the plane, lifted by depth error), it would only
+    // reflect onto itself (project.py).
     if (height <= min_height_per_distance / dot(relative_w_from_ndc, ndc_point)) return false;
     vec4 clip = mirror_clip_from_ndc * ndc_point;
     if (clip.w <= 0.0) return false;

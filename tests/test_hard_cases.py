@@ -16,7 +16,7 @@ from sspr_gl.passes.sspr.resolve import HOLE_MARCH
 from sspr_gl.scene import Camera
 from sspr_gl.scene.loader import load_scene_text
 from sspr_gl.tools import hardcases
-from sspr_gl.tools.metrics import world_from_depth
+from sspr_gl.tools.metrics import NOTHING_HIDDEN, world_from_depth
 
 CASES = {case.name: case for case in hardcases.CASES}
 
@@ -53,10 +53,12 @@ def test_the_seed_hash_refuses_a_target_it_cannot_address_and_exact_renders_it(r
 
 
 # The cases with floor in view that a screen-space method can get right: what either encoding
-# must fill, and where the exact encoding must be as good as on the upright baseline.
+# must fill, and where the exact encoding must be as good as on the upright baseline. (The planar
+# reference keeps faces lying in its clip plane, so in the ground case its ground shows in itself:
+# that case has a test of its own below.)
 REFLECTING = [case.name for case in hardcases.CASES
               if not case.empty and case.name not in ("straight up", "rt_scale past the window", "RT 1x1",
-                                                      "RT wider than 4096")]
+                                                      "RT wider than 4096", "ground mesh in the plane, grazing")]
 
 
 @pytest.mark.parametrize("name", REFLECTING)
@@ -115,6 +117,30 @@ def test_what_crosses_the_plane_reflects_only_its_part_above(ctx, encoding):
     chosen = frame.buffers["source"][frame.buffers["source"][..., 0] >= 0]
     assert len(chosen) > 100
     assert (sources["world"][chosen[:, 1], chosen[:, 0], 1] > frame.view.plane_y).all()
+
+
+# Grazing views of ground lying in the plane: wide and thin at RT scale 2, low at RT scale 4, and
+# the view where a slab's far corner came out 4e-6 of its distance above the plane.
+GRAZING_VIEWS = [
+    ((4500, 200), 2, Camera(position=(0.0, 0.05, 14.0), target=(0.0, 0.04, 0.0), fov_y=40.0, near=0.05, far=600.0)),
+    ((4500, 200), 2, Camera(position=(3.0, 1.5, 14.0), target=(0.0, 0.5, 0.0), fov_y=60.0, near=0.05, far=600.0)),
+    ((1920, 300), 4, Camera(position=(5.0, 0.25, 13.0), target=(-3.0, 0.2, -20.0), near=0.05, far=600.0)),
+    ((1280, 360), 4, Camera(position=(13.0, 0.8, 2.0), target=(-20.0, 0.4, -3.0), near=0.05, far=600.0)),
+    ((640, 360), 1, Camera(position=(-11.709, 1.445, -7.675), target=(0.0, 0.888, 0.0), fov_y=79.2, near=0.05,
+                           far=600.0)),
+]
+
+
+@pytest.mark.parametrize("encoding", ENCODINGS)
+def test_ground_lying_in_the_plane_never_reflects_itself(ctx, encoding):
+    renderer = Renderer(ctx, load_scene_text(hardcases.GROUND_IN_THE_PLANE, "ground in the plane"))
+    for size, rt_scale, camera in GRAZING_VIEWS:
+        params = renderer.scene.params.replace(rt_scale=rt_scale, encoding=encoding, **NOTHING_HIDDEN)
+        frame = renderer.render(size, params, camera, dump=True)
+        chosen = frame.buffers["source"][frame.buffers["source"][..., 0] >= 0]
+        assert len(chosen) > 100  # the boxes are reflected
+        heights = rt_sources(frame.buffers)["world"][chosen[:, 1], chosen[:, 0], 1] - frame.view.plane_y
+        assert heights.min() > hardcases.GROUND_CLEARANCE / 2, f"the ground reflects itself at {size}, rt {rt_scale}"
 
 
 # Properties over random views and parameters, on the box-and-wall scene.

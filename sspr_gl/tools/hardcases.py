@@ -72,6 +72,34 @@ position = [0.0, 500.0, -10000.0]
 color = [0.85, 0.6, 0.2]
 """
 
+# A ground slab whose top face lies in the plane (as in a scanned or modelled scene that brings its
+# own ground) under boxes floating 0.3 above it: every source that wins a texel must be a box.
+GROUND_IN_THE_PLANE = """
+background = [0.05, 0.05, 0.07]
+[camera]
+position = [0.0, 0.3, 14.0]
+target = [0.0, 0.25, 0.0]
+near = 0.05
+far = 600.0
+[light]
+direction = [0.3, -1.0, -0.5]
+[floor]
+extent = [400.0, 400.0]
+[[objects]]
+name = "ground"
+shape = "box"
+size = [400.0, 1.0, 400.0]
+position = [0.0, -0.5, 0.0]
+color = [0.1, 0.8, 0.2]
+""" + "".join(f"""[[objects]]
+name = "box_{index}"
+shape = "box"
+size = [1.0, 1.0, 1.0]
+position = [{-12.0 + 6.0 * (index % 5)}, 0.8, {4.0 - 15.3 * (index // 5)}]
+color = [0.8, 0.3, 0.2]
+""" for index in range(12))
+GROUND_CLEARANCE = 0.3  # of the boxes above the ground's top face
+
 
 def box_and_wall(y: float = 0.0, near: float = 0.1, far: float = 100.0, box_y: float = 0.5) -> str:
     return BOX_AND_WALL.format(y=y, box_y=y + box_y, wall_y=y + 1.5, near=near, far=far)
@@ -122,6 +150,9 @@ CASES = [
     Case("grazing, pitch 1 degree", box_and_wall(),
          Camera(position=(0.0, 0.3, 6.0), target=(0.0, 0.3 - 6.0 * math.tan(math.radians(1.0)), 0.0)),
          why="the floor fills a thin band at the horizon"),
+    Case("ground mesh in the plane, grazing", GROUND_IN_THE_PLANE, size=(1920, 300), params={"rt_scale": 4},
+         why="geometry lying in the plane, lifted a hair by depth error, must not reflect itself (the "
+             "planar reference keeps faces in its clip plane, so its ground shows in itself: holes here are right)"),
     Case("far geometry, near 0.01", FAR_TOWER, why="10^4 units away: needs the reversed-Z float depth"),
     Case("world far from the origin", box_and_wall(y=FAR),
          Camera(position=(0.0, FAR + 1.6, 4.0), target=(0.0, FAR + 0.3, 0.0)),

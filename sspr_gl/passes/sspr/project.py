@@ -16,12 +16,14 @@ from ..compute import ShaderVariants, dispatch
 from ..targets import FrameTargets
 from .targets import SSPRTargets
 
-# A point on the plane, rebuilt in float32 from its depth, lands within about this fraction of its
-# distance from the eye above or below it; a source lower than that is taken to be on the plane
-# (it would only reflect onto itself). The depth is a float32 (relative precision 2^-24) and its
-# unprojection a few float32 products: 2e-6 of the distance is some thirty times their error, and
-# a thousandth of a pixel's footprint at 1000 pixels and 60 degrees.
-MIN_HEIGHT_PER_DISTANCE = 2e-6
+# A source this close to the plane, in RT texel footprints at its distance, is taken to be on it:
+# its mirror image lies within a tenth of a texel of itself, so it could only reflect onto itself
+# (geometry lying in the plane: a ground mesh). What lifts such geometry is the depth buffer:
+# float32 rebuilds a point to about 1e-7 of its distance, but the rasterizer's depth at the edge
+# of a large face in the plane was seen 4e-6 of it off. The grazing views of
+# tests/test_hard_cases.py need at least 1e-4 footprints; at this margin over that, the contact
+# lines of the shipped scenes lose nothing measurable.
+SELF_REFLECTION_FOOTPRINTS = 0.05
 # Two neighbouring sources are on one surface when their distances from the eye differ by at most
 # this many pixel footprints (the width an RT texel covers at that distance): a surface steps
 # tan(angle from facing the camera) footprints per texel, so 16 admit surfaces turned up to 86
@@ -40,7 +42,7 @@ def mirror_uniforms(view: FrameView, params: Params, rt_size: tuple[int, int]) -
         "camera_forward_y": view.camera.forward[1],
         "lr_stretch_threshold": params.lr_stretch_threshold,
         "lr_stretch_intensity": params.lr_stretch_intensity,
-        "min_height_per_distance": MIN_HEIGHT_PER_DISTANCE,
+        "min_height_per_distance": SELF_REFLECTION_FOOTPRINTS * footprint_per_distance,
         "max_depth_step": CONTINUITY_FOOTPRINTS * footprint_per_distance,
     }
 
