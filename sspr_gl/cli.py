@@ -7,7 +7,7 @@
     sspr bench [--scenes SCENE...] [--sizes WxH...] [--quick] [--runs N] [--gl-backend egl|osmesa]
                --out DIR
     sspr hardcases --out DIR [--gl-backend egl|osmesa]
-    sspr tune [SCENE] --out DIR [--size WxH] [--cameras N | --camera-file FILE]
+    sspr tune [SCENE ...] --out DIR [--size WxH] [--cameras N | --camera-file FILE]
               [--budget-ms MS | --budget-fraction F] [--trials N] [--params a,b,...] [--seed N]
               [--set name=value]... [--gl-backend egl|osmesa]
     sspr params
@@ -221,17 +221,19 @@ def build_parser() -> Parser:
                                 "budget for the reflection; writes best.toml (a preset for sspr render "
                                 "--preset and the viewer), report.md, tuning.png and trials.json. Ctrl-C "
                                 "stops after the trial under way and writes the best so far, marked partial.")
-    _add_scene(tuner)
+    tuner.add_argument("scenes", nargs="*", metavar="SCENE",
+                       help="one or more shipped scenes' names or .toml paths (default: default); over several, "
+                            "one value per parameter is searched for all, from params.py's defaults")
     _add_out(tuner)
     tuner.add_argument("--size", type=size_argument, default=(1280, 720), metavar="WxH",
                        help="image size in pixels (default 1280x720)")
     cameras = tuner.add_mutually_exclusive_group()
     cameras.add_argument("--cameras", type=positive_int_argument, default=5, metavar="N",
-                         help="the scene's camera and N - 1 views around it (orbit, height and pitch, "
+                         help="per scene, its camera and N - 1 views around it (orbit, height and pitch, "
                               "from --seed; default 5)")
     cameras.add_argument("--camera-file", type=file_argument, metavar="FILE",
                          help="a TOML file of [[cameras]] tables (position, target; up, fov_y, near, far "
-                              "default to the scene camera's)")
+                              "default to the scene camera's); one scene only")
     budget = tuner.add_mutually_exclusive_group()
     budget.add_argument("--budget-ms", type=positive_float_argument, metavar="MS",
                         help="settings whose reflection takes longer per frame are infeasible")
@@ -370,21 +372,27 @@ def run_hardcases(args) -> None:
 
 
 def run_tune(args) -> None:
-    scene = load_scene(args.scene)
-    start = params_module.parse_assignments(args.assignments, scene.params, Path.cwd())
-    if start.method == "planar":
-        raise UserError("--set method=planar: the planar method is the reference itself; tune sspr or ssr")
-    scene.plane_height(start)
-    start.noise_texture_path()
+    scenes = [load_scene(name) for name in dict.fromkeys(args.scenes or [None])]
+    if args.camera_file and len(scenes) > 1:
+        raise UserError("--camera-file: a camera file is for one scene; with several, use --cameras")
     search = tune.search_specs(None if args.params is None else [n.strip() for n in args.params.split(",")])
-    cameras = (tune.read_camera_file(args.camera_file, scene) if args.camera_file
-               else tune.sample_cameras(scene.camera, scene.floor.height, args.cameras, args.seed))
+    tuned = []
+    for scene in scenes:
+        start = params_module.parse_assignments(args.assignments, scene.params, Path.cwd())
+        if start.method == "planar":
+            raise UserError("--set method=planar: the planar method is the reference itself; tune sspr or ssr")
+        scene.plane_height(start)
+        start.noise_texture_path()
+        cameras = (tune.read_camera_file(args.camera_file, scene) if args.camera_file
+                   else tune.sample_cameras(scene.camera, scene.floor.height, args.cameras, args.seed))
+        tuned.append(tune.TunedScene(scene, start, cameras))
+    start, default = tune.start_and_default(scenes, args.assignments, search, Path.cwd())
     plan = tune.Plan(size=args.size, trials=args.trials, seed=args.seed, search=search,
                      budget_ms=args.budget_ms, budget_fraction=args.budget_fraction)
     ctx = create_headless_context(args.gl_backend)
     try:
         with report.Interruption() as interruption:
-            data = tune.run(ctx, scene, start, cameras, plan, args.command_line, interruption)
+            data = tune.run(ctx, tuned, start, default, plan, args.command_line, interruption)
     finally:
         ctx.release()
     settings = data["settings"]

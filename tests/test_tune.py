@@ -6,6 +6,7 @@ the cameras and bad input."""
 import json
 import os
 import signal
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -14,6 +15,7 @@ from support import run_in_process, run_sspr
 
 from sspr_gl.errors import Interrupted, UserError
 from sspr_gl.frame import Renderer
+from sspr_gl.params import Params
 from sspr_gl.scene import load_scene
 from sspr_gl.tools import metrics, tune
 from sspr_gl.tools.report import Interruption
@@ -77,22 +79,54 @@ def test_tuning_from_bad_parameters_beats_start_and_defaults_reproducibly_and_it
         assert plot.size[0] >= 600
 
 
+def searched(params, search):
+    return {spec.name: getattr(params, spec.name) for spec in search}
+
+
+def objective_for(ctx, scene, start, cameras, search):
+    values = searched(start, search)
+    return tune.Objective(ctx, SIZE, [tune.TunedScene(scene, start, cameras)], values, values, search)
+
+
 def test_the_truth_is_the_floor_mirror_with_the_starting_look_so_hiding_the_reflection_does_not_win(ctx):
     scene = load_scene("default")
     renderer = Renderer(ctx, scene)
     cameras = tune.sample_cameras(scene.camera, scene.floor.height, 2, seed=0)
-    objective = tune.Objective(renderer, SIZE, scene.params, cameras, tune.search_specs(None))
-    default = np.mean(objective.errors(scene.params))
+    search = tune.search_specs(None)
+    objective = objective_for(ctx, scene, scene.params, cameras, search)
+    default = np.mean(objective.errors(searched(scene.params, search)))
     for hidden in ({"sspr_intensity": 0.0}, {"follow_offset": -8.0}):
         params = scene.params.replace(**hidden)
         # Against a reference that shares these parameters the floors agree exactly ...
         same_look, _, _ = metrics.against_reference(renderer, renderer.render(SIZE, params, cameras[0], dump=True))
         assert same_look["rmse_floor"] == 0.0
         # ... against the truth the bare floor is far worse than the default reflection.
-        assert np.mean(objective.errors(params)) > 1.2 * default
+        assert np.mean(objective.errors(searched(params, search))) > 1.2 * default
     # The truth is the mirror in the floor, wherever the starting parameters put the plane.
-    raised = tune.Objective(renderer, SIZE, scene.params.replace(follow_offset=1.5), cameras, tune.search_specs(None))
-    assert raised.errors(scene.params) == objective.errors(scene.params)
+    raised = objective_for(ctx, scene, scene.params.replace(follow_offset=1.5), cameras, search)
+    assert raised.errors(searched(scene.params, search)) == objective.errors(searched(scene.params, search))
+
+
+def test_over_several_scenes_one_value_is_searched_for_all_from_the_code_defaults(ctx):
+    scenes = [load_scene("default"), load_scene("hall")]
+    search = tune.search_specs(["rt_scale", "noise_intensity"])
+    start, default = tune.start_and_default(scenes, ["noise_intensity=0.01"], search, Path.cwd())
+    assert default == {"rt_scale": Params().rt_scale, "noise_intensity": Params().noise_intensity}
+    assert start == {**default, "noise_intensity": 0.01}
+    tuned = [tune.TunedScene(scene, scene.params, tune.sample_cameras(scene.camera, scene.floor.height, 2, seed=0))
+             for scene in scenes]
+    data = tune.run(ctx, tuned, start, default, small_plan(trials=4, search=search), "sspr tune", Interruption())
+    assert data["scenes"] == ["default", "hall"]
+    assert [camera["scene"] for camera in data["cameras"]] == ["default"] * 2 + ["hall"] * 2
+    # One trial's error is the mean over every camera of every scene, each with the trial's values.
+    trial = data["trials"][2]
+    assert len(trial["errors"]) == 4 and trial["error"] == pytest.approx(np.mean(trial["errors"]))
+    hall = Renderer(ctx, scenes[1])
+    camera = tuned[1].cameras[1]
+    params = scenes[1].params.replace(**trial["params"])
+    truth = metrics.Truth.of(hall, SIZE, scenes[1].params.replace(method="planar"), camera)
+    error, _ = metrics.rmse_psnr(hall.render(SIZE, params, camera).final, truth.reference.final, truth.floor)
+    assert trial["errors"][3] == error
 
 
 def fixed_costs(monkeypatch, ms_by_rt_scale, scene_pass_ms):
@@ -108,9 +142,11 @@ def small_plan(**changes):
     return tune.Plan(**{**plan, **changes})
 
 
-def run(ctx, scene, start, cameras, plan):
-    """tune.run as the CLI calls it, where no Ctrl-C comes."""
-    return tune.run(ctx, scene, start, cameras, plan, "sspr tune", Interruption())
+def run(ctx, scene, start, cameras, plan, interruption=None):
+    """tune.run on one scene as the CLI calls it (where no Ctrl-C comes, unless given one)."""
+    default = searched(scene.params, plan.search)
+    return tune.run(ctx, [tune.TunedScene(scene, start, cameras)], searched(start, plan.search), default, plan,
+                    "sspr tune", interruption or Interruption())
 
 
 def test_a_relative_budget_makes_slower_settings_infeasible(ctx, monkeypatch):
@@ -149,8 +185,7 @@ def test_ctrl_c_stops_the_search_after_the_trial_under_way_and_keeps_the_best_so
     scene = load_scene("default")
     cameras = tune.sample_cameras(scene.camera, scene.floor.height, 2, seed=0)
     with Interruption() as interruption:
-        data = tune.run(ctx, scene, scene.params.replace(**BAD_START), cameras, small_plan(trials=50), "sspr tune",
-                        interruption)
+        data = run(ctx, scene, scene.params.replace(**BAD_START), cameras, small_plan(trials=50), interruption)
     assert data["partial"] == "stopped after 5 of 50 trials"
     assert [t["number"] for t in data["trials"]] == [0, 1, 2, 3, 4]
     assert data["settings"]["best"]["error"] == min(t["error"] for t in data["trials"])
@@ -199,6 +234,8 @@ BAD_TUNE_INPUT = {
     "negative fraction": (["--budget-fraction", "-0.5"], "--budget-fraction: expected a positive number"),
     "planar start": (["--set", "method=planar"], "the planar method is the reference itself"),
     "camera file": (["--camera-file", "CAMERAS"], "cameras[0]: missing key 'target'"),
+    "camera file, two scenes": (["default", "hall", "--camera-file", "CAMERAS"], "a camera file is for one scene"),
+    "unknown second scene": (["default", "nosuch"], "unknown scene 'nosuch'"),
 }
 
 

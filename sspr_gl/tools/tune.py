@@ -1,8 +1,11 @@
-"""`sspr tune`: search the SSPR parameters against the planar reference, over many cameras, under
-a per-frame time budget.
+"""`sspr tune`: search the SSPR parameters against the planar reference, over many cameras of one
+or several scenes, under a per-frame time budget.
 
-Reads: a scene, the starting parameters (the scene's, with `--set` on top), the cameras (sampled
-around the scene's camera, or a TOML list). Writes (through tune_outputs): best.toml (a preset,
+Reads: the scenes, the starting parameters (each scene's, with `--set` on top), the cameras
+(sampled around each scene's camera, or a TOML list for a single scene). A trial is one value
+per searched parameter, the same in every scene: over several scenes that is a search for shared
+defaults, and its start and default settings are params.py's defaults (with `--set` for the
+start) rather than one scene's. Writes (through tune_outputs): best.toml (a preset,
 preset.py's format), report.md, tuning.png (error against cost, Pareto front marked) and
 trials.json (every trial's numbers, what the report and the plot are made from).
 
@@ -20,7 +23,7 @@ reflections gone). Against the fixed truth, lowering the SSPR intensity wins onl
 reflection is wrong, and moving the plane only where SSPR's own errors call for it.
 
 What is cached and what is drawn per trial. The truth, the floor mask and the scene pass's depth
-depend on the camera and the starting parameters only, so they are rendered once per camera
+depend on the camera and the scene's starting parameters only, so they are rendered once per camera
 (the planar method ignores the SSPR-only parameters). Each trial renders its own frame per
 camera: every searched parameter changes the reflection or the floor pass.
 
@@ -38,7 +41,7 @@ of the scene pass's time measured with the same frames, so it means the same on 
 The search: optuna's TPE sampler, seeded, with the budget as each trial's constraint (c-TPE
 learns from the infeasible trials too). Floats are searched over
 their Spec's range, or its tune_range where the valid range is mostly flat error (follow_offset).
-The starting and the scene's parameters are its first two trials (with their discrete choices
+The start and the defaults (start_and_default) are its first two trials (with their discrete choices
 moved within the budget where they are over it), so the best is never worse than either, and
 the search starts from settings that work. Ctrl-C stops the search; the outputs are written
 from the trials finished so far.
@@ -57,6 +60,7 @@ import numpy as np
 import optuna
 from matplotlib.figure import Figure
 
+from .. import params as params_module
 from ..errors import Interrupted, UserError
 from ..frame import Renderer
 from ..gl.context import renderer_info
@@ -158,31 +162,51 @@ def read_camera_file(path: Path, scene: Scene) -> list[Camera]:
     return cameras
 
 
+@dataclass(frozen=True)
+class TunedScene:
+    """One scene of a run: its starting parameters (the scene's, `--set` on top: its floor look
+    and every parameter not searched) and its cameras."""
+    scene: Scene
+    start: Params
+    cameras: list[Camera]
+
+
 @dataclass
 class TuningCamera:
     """One tuning camera and what every trial is measured against there."""
+    scene: str
+    renderer: Renderer
+    start: Params
     camera: Camera
     truth: metrics.Truth   # the planar reference, the ceiling and the masks (the floor: what the error is over)
 
 
+def start_and_default(scenes: list[Scene], assignments: list[str], search, cwd: Path) -> tuple[dict, dict]:
+    """The searched values the search starts from and the defaults it is compared with: one
+    scene's own (with `--set` for the start), or over several scenes params.py's defaults."""
+    base = scenes[0].params if len(scenes) == 1 else Params()
+    start = params_module.parse_assignments(assignments, base, cwd)
+    return dict(_searched(start, search)), dict(_searched(base, search))
+
+
 class Objective:
-    def __init__(self, renderer: Renderer, size, start: Params, cameras: list[Camera], search: tuple[Spec, ...]):
-        self.renderer = renderer
+    def __init__(self, ctx, size, scenes: list[TunedScene], start: dict, default: dict, search: tuple[Spec, ...]):
         self.size = size
-        self.start = start
-        # The defaults: the scene's own values of the searched parameters; the others as started.
-        self.default = start.replace(**dict(_searched(renderer.scene.params, search)))
+        self.start, self.default = start, default
         self.search = search
         # A range that holds the start and the defaults, which begin the search.
-        self.ranges = {spec.name: _search_range(spec, [getattr(p, spec.name) for p in (start, self.default)])
+        self.ranges = {spec.name: _search_range(spec, [start[spec.name], default[spec.name]])
                        for spec in search if spec.kind != "choice"}
-        truth_params = start.replace(method="planar", follow_target=None, follow_offset=0.0)
         self.views = []
-        for index, camera in enumerate(cameras):
-            truth = metrics.Truth.of(renderer, size, truth_params, camera)
-            if not truth.floor.any():
-                raise UserError(f"camera {index} (position {camera.position}) sees no floor")
-            self.views.append(TuningCamera(camera, truth))
+        for tuned in scenes:
+            renderer = Renderer(ctx, tuned.scene)
+            truth_params = tuned.start.replace(method="planar", follow_target=None, follow_offset=0.0)
+            for index, camera in enumerate(tuned.cameras):
+                truth = metrics.Truth.of(renderer, size, truth_params, camera)
+                if not truth.floor.any():
+                    raise UserError(f"{scene_name(tuned.scene.path)}: camera {index} (position {camera.position}) "
+                                    "sees no floor")
+                self.views.append(TuningCamera(scene_name(tuned.scene.path), renderer, tuned.start, camera, truth))
         self.costs: dict[tuple, list[float]] = {}  # choice values -> reflection ms per camera
         self.scene_pass_ms: float | None = None
         self.budget_ms: float | None = None
@@ -191,8 +215,8 @@ class Objective:
     def choice_specs(self) -> list[Spec]:
         return [spec for spec in self.search if spec.kind == "choice"]
 
-    def choices_of(self, params: Params) -> tuple:
-        return tuple(getattr(params, spec.name) for spec in self.choice_specs)
+    def choices_of(self, values: dict) -> tuple:
+        return tuple(values[spec.name] for spec in self.choice_specs)
 
     def measure_costs(self, progress, interruption: report.Interruption) -> None:
         """The reflection's time per frame, per camera, for every combination of the searched
@@ -205,43 +229,42 @@ class Objective:
             for values in combinations:
                 if interruption.requested:
                     raise Interrupted("before the search began: nothing written")
-                params = self.start.replace(**dict(zip((spec.name for spec in self.choice_specs), values,
-                                                       strict=True)))
-                for index, camera in enumerate(self.views):
-                    times = time_frames(self.renderer, self.size, params, COST_WARMUP_FRAMES, COST_TIMED_FRAMES,
-                                        camera.camera)
+                choices = dict(zip((spec.name for spec in self.choice_specs), values, strict=True))
+                for index, view in enumerate(self.views):
+                    times = time_frames(view.renderer, self.size, view.start.replace(**choices), COST_WARMUP_FRAMES,
+                                        COST_TIMED_FRAMES, view.camera)
                     rounds[values][index].append(times["reflection_ms"])
                     scene_ms.append(times["passes_ms"]["scene"])
                 progress.update()
         self.costs = {values: [statistics.median(ms) for ms in per_camera] for values, per_camera in rounds.items()}
         self.scene_pass_ms = statistics.median(scene_ms)
 
-    def cost_ms(self, params: Params) -> float:
-        return statistics.fmean(self.costs[self.choices_of(params)])
+    def cost_ms(self, values: dict) -> float:
+        return statistics.fmean(self.costs[self.choices_of(values)])
 
-    def within_budget(self, params: Params) -> Params:
-        """`params`, with its choices moved to the dearest combination within the budget where its
+    def within_budget(self, values: dict) -> dict:
+        """`values`, with its choices moved to the dearest combination within the budget where its
         own is over it: a feasible warm start near the settings the user knows."""
-        if self.budget_ms is None or self.cost_ms(params) <= self.budget_ms:
-            return params
-        feasible = [values for values, per_camera in self.costs.items()
+        if self.budget_ms is None or self.cost_ms(values) <= self.budget_ms:
+            return values
+        feasible = [choices for choices, per_camera in self.costs.items()
                     if statistics.fmean(per_camera) <= self.budget_ms]
-        values = max(feasible, key=lambda values: statistics.fmean(self.costs[values]))
-        return params.replace(**dict(zip((spec.name for spec in self.choice_specs), values, strict=True)))
+        choices = max(feasible, key=lambda choices: statistics.fmean(self.costs[choices]))
+        return {**values, **dict(zip((spec.name for spec in self.choice_specs), choices, strict=True))}
 
-    def errors(self, params: Params) -> list[float]:
+    def errors(self, values: dict) -> list[float]:
         """RMSE of the final image against the truth over the floor, per camera."""
         errors = []
         for view in self.views:
-            frame = self.renderer.render(self.size, params, view.camera)
+            frame = view.renderer.render(self.size, view.start.replace(**values), view.camera)
             error, _ = metrics.rmse_psnr(frame.final, view.truth.reference.final, view.truth.floor)
             errors.append(error)
         return errors
 
     def __call__(self, trial: optuna.Trial) -> float:
-        params = self.start.replace(**{spec.name: self._suggest(trial, spec) for spec in self.search})
-        errors = self.errors(params)
-        cost_ms = self.cost_ms(params)
+        values = {spec.name: self._suggest(trial, spec) for spec in self.search}
+        errors = self.errors(values)
+        cost_ms = self.cost_ms(values)
         trial.set_user_attr("errors", errors)
         trial.set_user_attr("cost_ms", cost_ms)
         if self.budget_ms is not None:
@@ -250,13 +273,13 @@ class Objective:
             trial.set_constraint("budget", float(cost_ms > self.budget_ms))
         return statistics.fmean(errors)
 
-    def evaluations(self, params: Params) -> list[dict]:
-        """Every metric (metrics.evaluate) of `params` against the truth, per camera."""
+    def evaluations(self, values: dict) -> list[dict]:
+        """Every metric (metrics.evaluate) of the searched `values` against the truth, per camera."""
         rows = []
         for index, view in enumerate(self.views):
-            frame = self.renderer.render(self.size, params, view.camera, dump=True)
+            frame = view.renderer.render(self.size, view.start.replace(**values), view.camera, dump=True)
             scores, _ = metrics.evaluate(frame, view.truth)
-            rows.append({**scores, "reflection_ms": self.costs[self.choices_of(params)][index]})
+            rows.append({"scene": view.scene, **scores, "reflection_ms": self.costs[self.choices_of(values)][index]})
         return rows
 
 
@@ -275,15 +298,14 @@ def _search_range(spec: Spec, values) -> tuple:
     return (int(low), int(high)) if spec.kind == "int" else (low, high)
 
 
-def run(ctx, scene: Scene, start: Params, cameras: list[Camera], plan: Plan, command: str,
+def run(ctx, scenes: list[TunedScene], start: dict, default: dict, plan: Plan, command: str,
         interruption: report.Interruption) -> dict:
     """Measure the costs, search, and gather what the outputs show. After Ctrl-C the search
     stops once the trial under way is done, and the data says so ("partial")."""
     # The progress bar says what each trial did; optuna's warnings are only of failed trials, and a
     # trial fails only when a second Ctrl-C stops it (any other error ends the run).
     optuna.logging.set_verbosity(optuna.logging.ERROR)
-    renderer = Renderer(ctx, scene)
-    objective = Objective(renderer, plan.size, start, cameras, plan.search)
+    objective = Objective(ctx, plan.size, scenes, start, default, plan.search)
     combinations = math.prod(len(spec.choices) for spec in objective.choice_specs)
     with report.progress(combinations * COST_ROUNDS, "sspr tune: costs") as bar:
         objective.measure_costs(bar, interruption)
@@ -293,10 +315,9 @@ def run(ctx, scene: Scene, start: Params, cameras: list[Camera], plan: Plan, com
     if budget_ms is not None and cheapest > budget_ms:
         raise UserError(f"budget {budget_ms:.3g} ms per frame: even the cheapest setting takes {cheapest:.3g} ms")
 
-    default = objective.default
     study = optuna.create_study(direction="minimize", sampler=optuna.samplers.TPESampler(seed=plan.seed))
-    for params in dict.fromkeys(_searched(objective.within_budget(p), plan.search) for p in (start, default)):
-        study.enqueue_trial(dict(params))
+    for values in dict.fromkeys(tuple(objective.within_budget(v).items()) for v in (start, default)):
+        study.enqueue_trial(dict(values))
     with report.progress(plan.trials, "sspr tune") as bar:
         def after_trial(study, trial):
             bar.update()
@@ -310,18 +331,19 @@ def run(ctx, scene: Scene, start: Params, cameras: list[Camera], plan: Plan, com
     if not feasible:  # the first trials are within the budget, so only Ctrl-C leaves none
         raise Interrupted("before the first trial finished: nothing written")
     best_trial = min(feasible, key=lambda t: (t.value, t.number))
-    best = start.replace(**best_trial.params)
+    best = best_trial.params
 
     data = report.run_data("sspr tune", renderer_info(ctx), timer_for(ctx).clock, command)
     if len(trials) < plan.trials:
         data["partial"] = f"stopped after {len(trials)} of {plan.trials} trials"
+    first = scenes[0]
     return {
         **data,
-        "scene": scene_name(scene.path),
+        "scenes": [scene_name(tuned.scene.path) for tuned in scenes],
         "size": list(plan.size),
         "seed": plan.seed,
         "search": [spec.name for spec in plan.search],
-        "cameras": [dataclasses.asdict(camera) for camera in cameras],
+        "cameras": [{"scene": view.scene, **dataclasses.asdict(view.camera)} for view in objective.views],
         "scene_pass_ms": objective.scene_pass_ms,
         "budget_ms": budget_ms,
         "budget_fraction": plan.budget_fraction,
@@ -331,18 +353,21 @@ def run(ctx, scene: Scene, start: Params, cameras: list[Camera], plan: Plan, com
         "trials": [{"number": t.number, "params": t.params, "error": t.value, "errors": t.user_attrs["errors"],
                     "cost_ms": t.user_attrs["cost_ms"], "feasible": _feasible(t, budget_ms)} for t in trials],
         "best_trial": best_trial.number,
-        "settings": {name: _setting(objective, params, budget_ms)
-                     for name, params in (("best", best), ("start", start), ("default", default))},
-        "preset": preset_toml(best, cameras[0]),
+        "settings": {name: _setting(objective, first.start, values, budget_ms)
+                     for name, values in (("best", best), ("start", start), ("default", default))},
+        # The first scene's parameters with the best values, seen from its first camera.
+        "preset": preset_toml(first.start.replace(**best), first.cameras[0]),
     }
 
 
-def _setting(objective: Objective, params: Params, budget_ms: float | None) -> dict:
+def _setting(objective: Objective, first_start: Params, values: dict, budget_ms: float | None) -> dict:
     """What the report shows of one setting: every metric per camera, rendered once; its error is
-    the objective's (the floor RMSE, which metrics.evaluate takes over the same floor mask)."""
-    cameras = objective.evaluations(params)
-    cost_ms = objective.cost_ms(params)
-    return {"params": params.to_json(), "error": statistics.fmean(row["rmse_floor"] for row in cameras),
+    the objective's (the floor RMSE, which metrics.evaluate takes over the same floor mask).
+    `params` are the first scene's with the setting's values."""
+    cameras = objective.evaluations(values)
+    cost_ms = objective.cost_ms(values)
+    return {"values": values, "params": first_start.replace(**values).to_json(),
+            "error": statistics.fmean(row["rmse_floor"] for row in cameras),
             "cost_ms": cost_ms, "within_budget": budget_ms is None or cost_ms <= budget_ms, "cameras": cameras}
 
 
@@ -373,7 +398,7 @@ def report_markdown(data: dict) -> str:
         f" ({data['budget_fraction']:g} x the scene pass's {data['scene_pass_ms']:.3f} ms)"
         if data["budget_fraction"] is not None else "")
     lines = report.header_lines(data, [
-        f"Scene: {data['scene']} at {data['size'][0]}x{data['size'][1]}, {len(data['cameras'])} cameras, "
+        f"Scenes: {', '.join(data['scenes'])} at {data['size'][0]}x{data['size'][1]}, {len(data['cameras'])} cameras, "
         f"{len(data['trials'])} trials, seed {data['seed']}",
         f"Budget: {budget}; scene pass {data['scene_pass_ms']:.3f} ms",
         "Error: RMSE of the final image over the whole floor against the planar reference of a mirror in "
@@ -381,7 +406,7 @@ def report_markdown(data: dict) -> str:
         "Cost: the reflection's ms per frame for the setting's discrete choices, measured once in this run: "
         f"per camera the median of {COST_ROUNDS} rounds (each the median of {COST_TIMED_FRAMES} frames) "
         "that each time every setting, then the mean over the cameras."])
-    rows = [[f"`{name}`", *(_value(settings[key]["params"][name]) for key in SETTINGS)] for name in data["search"]]
+    rows = [[f"`{name}`", *(_value(settings[key]["values"][name]) for key in SETTINGS)] for name in data["search"]]
     rows.append(["**error**", *(table_number(settings[key]["error"], 5) for key in SETTINGS)])
     rows.append(["**reflection ms**", *(table_number(settings[key]["cost_ms"], 3) for key in SETTINGS)])
     if data["budget_ms"] is not None:
@@ -394,12 +419,12 @@ def report_markdown(data: dict) -> str:
     for index, camera in enumerate(data["cameras"]):
         for key in SETTINGS:
             row = settings[key]["cameras"][index]
-            rows.append([index, _vector(camera["position"]), _vector(camera["target"]), key,
+            rows.append([index, camera["scene"], _vector(camera["position"]), _vector(camera["target"]), key,
                          table_number(row["rmse_floor"], 5), table_number(row["rmse_available"], 5),
                          table_number(row["coverage"], 3), table_number(row["flip"], 4),
                          table_number(row["reflection_ms"], 3)])
-    lines += markdown_table(["camera", "position", "target", "setting", "RMSE floor", "RMSE avail", "coverage",
-                             "FLIP", "ms"], rows, numeric_from=4)
+    lines += markdown_table(["camera", "scene", "position", "target", "setting", "RMSE floor", "RMSE avail",
+                             "coverage", "FLIP", "ms"], rows, numeric_from=5)
     rows = [[" ".join(f"{k}={v}" for k, v in cost["choices"].items()) or "(no choice searched)",
              f"{statistics.fmean(cost['reflection_ms']):.3f}"] for cost in data["costs"]]
     lines += ["## Cost of each discrete setting", "",
@@ -441,7 +466,8 @@ def plot_tuning(data: dict, path: Path) -> None:
         axes.axvline(data["budget_ms"], color="black", linestyle="--", linewidth=1, label="budget")
     report.style_axes(axes, x_log=True, y_log=True, xlabel="reflection ms per frame (log)",
                       ylabel="error: RMSE over the floor, mean of cameras (log)",
-                      title=f"sspr tune {Path(data['scene']).stem} {data['size'][0]}x{data['size'][1]}: "
+                      title=f"sspr tune {', '.join(Path(name).stem for name in data['scenes'])} "
+                            f"{data['size'][0]}x{data['size'][1]}: "
                             f"{len(trials)} trials, {len(data['cameras'])} cameras\n{data['device']['GL_RENDERER']}")
     axes.legend(fontsize=8)
     figure.tight_layout()
