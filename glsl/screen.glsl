@@ -16,3 +16,15 @@ bool is_background(float depth) {
 ivec2 full_texel_under(ivec2 rt_texel, ivec2 rt_size, ivec2 full_size) {
     return ((2 * rt_texel + 1) * full_size) / (2 * rt_size);
 }
+
+// The full-size texel an SSPR source samples: the one under its RT texel's centre, moved by
+// sample_offset (full-size texels, within the RT texel's block; 0 unless a temporal history
+// jitters the samples, sspr/temporal.py). Only the centre is kept on the screen: a neighbour's
+// sample past the edge is never fetched, as without an offset.
+uniform ivec2 sample_offset;
+ivec2 sampled_texel(ivec2 rt_texel, ivec2 rt_size, ivec2 full_size) {
+    return full_texel_under(rt_texel, rt_size, full_size) + sample_offset;
+}
+ivec2 sampled_centre(ivec2 rt_texel, ivec2 rt_size, ivec2 full_size) {
+    return min(sampled_texel(rt_texel, rt_size, full_size), full_size - 1);
+}

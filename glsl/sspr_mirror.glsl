@@ -172,9 +172,9 @@ bool mirror_footprint(ivec2 source, ivec2 rt_size, out float height, out vec2 c0
                       out vec2 c3) {
     if (any(greaterThanEqual(source, rt_size))) return false;
     ivec2 full_size = textureSize(scene_depth, 0);
-    ivec2 low = full_texel_under(source - 1, rt_size, full_size);
-    ivec2 mid = full_texel_under(source, rt_size, full_size);
-    ivec2 high = full_texel_under(source + 1, rt_size, full_size);
+    ivec2 low = sampled_texel(source - 1, rt_size, full_size);
+    ivec2 mid = sampled_centre(source, rt_size, full_size);
+    ivec2 high = sampled_texel(source + 1, rt_size, full_size);
     vec3 xs = (vec3(low.x, mid.x, high.x) + 0.5) / float(full_size.x) * 2.0 - 1.0;
     vec3 ys = (vec3(low.y, mid.y, high.y) + 0.5) / float(full_size.y) * 2.0 - 1.0;
     // Where the three columns' and rows' samples lie in RT texels, and where the source's texel's

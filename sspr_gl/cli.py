@@ -126,6 +126,13 @@ def file_argument(text: str) -> Path:
     return Path(text)
 
 
+def preset_argument(text: str) -> Path:
+    """A preset file, or the name of a shipped one (scenes/presets/) where no such file is."""
+    path = file_argument(text)
+    shipped = resources.presets_dir() / f"{text}.toml"
+    return shipped if not path.exists() and shipped.is_file() else path
+
+
 def _add_gl_backend(command: argparse.ArgumentParser) -> None:
     command.add_argument("--gl-backend", choices=BACKENDS, metavar="|".join(BACKENDS),
                          help=f"how the OpenGL context is made (default: ${BACKEND_VARIABLE}, else "
@@ -161,9 +168,11 @@ def build_parser() -> Parser:
     _add_out(render)
     render.add_argument("--size", type=size_argument, default=(1280, 720), metavar="WxH",
                         help="image size in pixels (default 1280x720)")
-    render.add_argument("--preset", type=file_argument, metavar="FILE",
+    render.add_argument("--preset", type=preset_argument, metavar="FILE",
                         help="apply a preset (a TOML of camera and parameters, as the viewer saves and "
-                             "`sspr tune` writes) over the scene; the flags below apply over both")
+                             "`sspr tune` writes, or a shipped one's name: "
+                             f"{', '.join(resources.shipped_preset_names())}) over the scene; the flags below "
+                             "apply over both")
     render.add_argument("--camera-pos", type=vector_argument, metavar="x,y,z", help="override the camera position")
     render.add_argument("--camera-target", type=vector_argument, metavar="x,y,z", help="override the camera target")
     render.add_argument("--camera-up", type=vector_argument, metavar="x,y,z", help="override the camera up vector")
@@ -182,8 +191,9 @@ def build_parser() -> Parser:
     _add_scene(view)
     view.add_argument("--size", type=size_argument, default=(1280, 720), metavar="WxH",
                       help="window size in pixels (default 1280x720)")
-    view.add_argument("--preset", type=file_argument, metavar="FILE",
-                      help="start from a preset (parameters and camera, as the viewer saves them)")
+    view.add_argument("--preset", type=preset_argument, metavar="FILE",
+                      help="start from a preset (parameters and camera, as the viewer saves them, or a "
+                           f"shipped one's name: {', '.join(resources.shipped_preset_names())})")
     _add_set(view, "set a parameter (repeatable)")
     view.add_argument("--frames", type=positive_int_argument, metavar="N", help="draw N frames, then exit")
     view.add_argument("--screenshot", type=file_argument, metavar="PNG",

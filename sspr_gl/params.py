@@ -28,6 +28,7 @@ RT_SCALES = (1, 2, 4, 8)
 METHODS = ("sspr", "planar", "ssr")
 ENCODINGS = ("seed", "exact")
 PROJECTION_BUFFERS = ("image", "ssbo")
+SWITCH = ("off", "on")
 
 
 @dataclass(frozen=True)
@@ -94,24 +95,35 @@ class Params:
         "Screen LR Stretch Threshold: distance from the screen centre (0 = centre, 1 = left/right "
         "edge) beyond which reflections are stretched outwards to fill the side holes.", 0.0, 1.0)
     lr_stretch_intensity: float = _param(
-        RENDER, "float", 4.0,
+        RENDER, "float", 0.0,
         "Screen LR Stretch Intensity: how strongly they are stretched (0 = off). Scales with the "
         "source's height above the plane and how far the camera looks down.", 0.0, 8.0)
     fade_vertical: float = _param(
-        RENDER, "float", 0.25,
+        RENDER, "float", 0.0,
         "FadeOutScreenBorderWidthVertical: fraction of the screen height under the top edge over "
         "which reflected sources fade out (0 = hard cut).", 0.0, 1.0)
     fade_horizontal: float = _param(
-        RENDER, "float", 0.35,
+        RENDER, "float", 0.0,
         "FadeOutScreenBorderWidthHorizontal: fraction of the half screen width at each side edge "
         "over which reflected sources fade out (0 = hard cut).", 0.0, 1.0)
     final_color: tuple[float, float, float] = _param(
         RENDER, "color", (1.0, 1.0, 1.0),
         "FinalColor: RGB tint multiplied into the reflection.", 0.0, 1.0)
     rt_scale: int = _param(
-        RENDER, "choice", 2,
+        RENDER, "choice", 1,
         "RTScale: the reflection is computed at ceil(W/scale) x ceil(H/scale) (SSPR, and SSR "
         "too). Higher is faster and blurrier, and flickers more in motion.", choices=RT_SCALES)
+    temporal_history: float = _param(
+        RENDER, "float", 0.0,
+        "SSPR temporal history: the weight of the last frame's reflection, reprojected into this "
+        "frame and clamped to what this frame shows around each texel (0 = off). Steadies the "
+        "reflection in motion, most at high RT scales; reset by a cut, a resize and any change "
+        "of the reflection's parameters.", 0.0, 0.95)
+    temporal_jitter: str = _param(
+        RENDER, "choice", "off",
+        "With a temporal history at RT scale 2 and up: each frame samples the sources at another "
+        "full-size texel of their RT texel's block, so the history averages the whole block.",
+        choices=SWITCH)
     encoding: str = _param(
         RENDER, "choice", "seed",
         "How Project picks the source nearest the plane where several land on one texel: seed (the "

@@ -20,6 +20,14 @@ def textures_dir() -> Path:
     return scenes_dir() / "textures"
 
 
+def presets_dir() -> Path:
+    return scenes_dir() / "presets"
+
+
+def shipped_preset_names() -> list[str]:
+    return sorted(p.stem for p in presets_dir().glob("*.toml"))
+
+
 def shipped_scene_names() -> list[str]:
     return sorted(p.stem for p in scenes_dir().glob("*.toml"))
 

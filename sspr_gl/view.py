@@ -78,6 +78,17 @@ class FrameView:
         relative coordinates, where the plane is y = -camera_height."""
         return self.clip_from_relative @ mirror_matrix(-self.camera_height) @ self.relative_from_clip
 
+    def history_clip_from_ndc(self, previous: FrameView) -> np.ndarray:
+        """Homogeneous NDC of a point in this view -> clip coordinates, in `previous`, of its
+        mirror image about `previous`'s plane: where the last frame showed the same reflected
+        point. Composed in relative coordinates (this camera's), so that it stays small far from
+        the origin: a point relative to this camera is itself plus the step between the cameras
+        relative to the last one."""
+        step = np.eye(4)
+        step[:3, 3] = np.subtract(self.camera.position, previous.camera.position)
+        plane = previous.plane_y - float(self.camera.position[1])
+        return previous.clip_from_relative @ step @ mirror_matrix(plane) @ self.relative_from_clip
+
     @property
     def camera_height(self) -> float:
         """The camera's height above the plane, in double precision."""

@@ -45,6 +45,11 @@ def smoothstep(edge0, edge1, x):
     return t * t * (3.0 - 2.0 * t)
 
 
+def edge_fade(distance_to_edge, width):
+    """glsl/sspr_fade.glsl's: 1 inside, falling to 0 over `width` toward an edge; width 0 is a hard edge."""
+    return smoothstep(0.0, width, distance_to_edge) if width > 0 else np.ones_like(distance_to_edge)
+
+
 def polygon_mask(corners_px: np.ndarray, size: tuple[int, int]) -> np.ndarray:
     """Texels (h, w) whose centres lie inside the convex polygon with these pixel-space corners."""
     width, height = size

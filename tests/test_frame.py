@@ -18,14 +18,14 @@ def creations(ctx, monkeypatch):
 
 def test_frames_make_no_gpu_objects(renderers, creations):
     renderer = renderers("default")
-    params = renderer.scene.params
+    params = renderer.scene.params.replace(rt_scale=2)  # the shaders of an RT smaller than the frame...
     renderer.draw((64, 48), params)
     creations.clear()
     renderer.draw((64, 48), params)
     renderer.draw((64, 48), params.replace(fade_vertical=0.5, lr_stretch_intensity=1.0))
     assert creations == []
 
-    renderer.draw((64, 48), params.replace(rt_scale=4))
+    renderer.draw((64, 48), params.replace(rt_scale=4))  # ...serve every smaller RT
     assert sorted(creations) == ["texture", "texture_array"]  # the SSPR's projection and reflection
     creations.clear()
     renderer.draw((80, 48), params.replace(rt_scale=4))

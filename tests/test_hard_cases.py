@@ -55,10 +55,12 @@ def test_the_seed_hash_refuses_a_target_it_cannot_address_and_exact_renders_it(r
 # The cases with floor in view that a screen-space method can get right: what either encoding
 # must fill, and where the exact encoding must be as good as on the upright baseline. (The planar
 # reference keeps faces lying in its clip plane, so in the ground case its ground shows in itself:
-# that case has a test of its own below.)
+# that case has a test of its own below. The strongest LR stretch moves images off what they
+# cover on purpose: the holes it opens are its own, shown in its row of the table.)
 REFLECTING = [case.name for case in hardcases.CASES
               if not case.empty and case.name not in ("straight up", "rt_scale past the window", "RT 1x1",
-                                                      "RT wider than 4096", "ground mesh in the plane, grazing")]
+                                                      "RT wider than 4096", "ground mesh in the plane, grazing",
+                                                      "LR stretch strongest")]
 
 
 @pytest.mark.parametrize("name", REFLECTING)
@@ -74,12 +76,13 @@ def test_exact_encoding_is_never_worse_than_the_seed(results, name):
 
 @pytest.mark.parametrize("roll", ["roll 30", "roll 90", "roll 180"])
 def test_exact_encoding_survives_camera_roll(results, roll):
-    """Rolled, the exact encoding's error stays at the upright view's; the seed's row order picks
+    """Rolled, the exact encoding stays as close to the ceiling as on the upright view (a rolled
+    view shows other content, so its error is not the upright one's); the seed's row order picks
     the wall over the box once the roll is large (which is why the exact encoding exists)."""
-    baseline = results["upright (baseline)", "exact"]["rmse_available"]
-    assert results[roll, "exact"]["rmse_available"] <= 1.1 * baseline
+    upright = max(results["upright (baseline)", "exact"]["gap_db"], 0.0)
+    assert results[roll, "exact"]["gap_db"] <= upright + 1.0
     if roll != "roll 30":
-        assert results[roll, "seed"]["rmse_available"] >= 1.5 * baseline
+        assert results[roll, "seed"]["gap_db"] >= upright + 10.0
 
 
 @pytest.mark.parametrize("encoding", ENCODINGS)

@@ -4,7 +4,7 @@ or from the scene's known geometry, never from another render."""
 
 import numpy as np
 import pytest
-from mirror_math import footprint_reach, mirror, polygon_mask, project, rt_sources, smoothstep, source_images
+from mirror_math import edge_fade, footprint_reach, mirror, polygon_mask, project, rt_sources, smoothstep, source_images
 from scipy import ndimage
 from support import BOX_SCENE, FRONT_FACE, WALL
 
@@ -181,14 +181,14 @@ def test_zero_fade_widths_give_full_alpha(ctx, renderers):
 def test_resolve_reads_the_source_colour(ctx, renderers):
     """The resolved colour is the scene colour at the decoded source, times its fade."""
     renderer = renderers("default")
-    params = renderer.scene.params.replace(rt_scale=1, fade_vertical=0.3)
+    params = renderer.scene.params.replace(rt_scale=1, fade_vertical=0.3, fade_horizontal=0.35)
     frame = renderer.render((160, 90), params, dump=True)
     buffers = frame.buffers
     written = buffers["source"][..., 0] >= 0
     source = buffers["source"][written]
     color = buffers["color"][source[:, 1], source[:, 0], :3]
-    fade = smoothstep(0.0, 0.3, 1.0 - (source[:, 1] + 0.5) / frame.reflection_size[1]) * \
-        smoothstep(0.0, params.fade_horizontal, 1.0 - np.abs((source[:, 0] + 0.5) / frame.reflection_size[0] * 2 - 1))
+    fade = edge_fade(1.0 - (source[:, 1] + 0.5) / frame.reflection_size[1], params.fade_vertical) * \
+        edge_fade(1.0 - np.abs((source[:, 0] + 0.5) / frame.reflection_size[0] * 2 - 1), params.fade_horizontal)
     assert np.abs(buffers["reflection"][written][:, :3] - color * fade[:, None]).max() <= 1.5 / 255
 
 

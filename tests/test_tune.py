@@ -15,7 +15,7 @@ from support import run_in_process, run_sspr
 
 from sspr_gl.errors import Interrupted, UserError
 from sspr_gl.frame import Renderer
-from sspr_gl.params import Params
+from sspr_gl.params import SPECS, Params
 from sspr_gl.scene import load_scene
 from sspr_gl.tools import metrics, tune
 from sspr_gl.tools.report import Interruption
@@ -44,7 +44,7 @@ def test_tuning_from_bad_parameters_beats_start_and_defaults_reproducibly_and_it
     data = json.loads((first / "trials.json").read_text())
     settings = data["settings"]
     assert settings["start"]["params"]["lr_stretch_intensity"] == 8.0
-    assert settings["default"]["params"]["lr_stretch_intensity"] == 4.0  # the scene's (params.py's) value
+    assert settings["default"]["params"]["lr_stretch_intensity"] == SPECS["lr_stretch_intensity"].default
     assert settings["best"]["error"] < settings["default"]["error"] < settings["start"]["error"]
     assert data["best_trial"] >= 2  # found by the search, not one of the two settings it starts from
     assert settings["best"]["error"] == min(t["error"] for t in data["trials"])

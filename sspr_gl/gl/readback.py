@@ -5,8 +5,10 @@ import numpy as np
 
 
 def read_rgba(texture: moderngl.Texture) -> np.ndarray:
-    """An RGBA8 texture as float32 (h, w, 4) in [0, 1]."""
+    """An RGBA8 (normalised) or RGBA16F texture as float32 (h, w, 4)."""
     width, height = texture.size
+    if texture.dtype == "f2":
+        return np.frombuffer(texture.read(), np.float16).reshape(height, width, 4).astype(np.float32)
     return np.frombuffer(texture.read(), np.uint8).reshape(height, width, 4).astype(np.float32) / 255.0
 
 

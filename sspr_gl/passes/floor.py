@@ -30,6 +30,10 @@ def load_noise(ctx: moderngl.Context, path) -> moderngl.Texture:
     return texture
 
 
+# The parameters only this pass reads: what it composites, not what the reflection holds.
+FLOOR_PARAMS = ("noise_texture", "noise_intensity", "sspr_intensity", "final_color")
+
+
 class FloorPass:
     def __init__(self, ctx: moderngl.Context, scene: Scene):
         self.ctx = ctx

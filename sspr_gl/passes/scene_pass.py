@@ -21,15 +21,26 @@ from .targets import FrameTargets
 GL_CLIP_DISTANCE0 = 0x3000  # moderngl has no name for it
 
 
-def bake(scene: Scene) -> tuple[np.ndarray, np.ndarray]:
-    """One interleaved float32 array (position, normal, colour) and one uint32 index array for
-    every object. Vertices are split at edges sharper than 30 degrees (trimesh's smooth_shaded),
-    so a box has flat faces and a sphere a smooth one."""
+def scene_origin(scene: Scene) -> np.ndarray:
+    """Where the vertices are stored from: the centre of the objects' bounds (float64). Stored
+    from the world origin, a scene far from it (y = 10^5) keeps its vertices to float32's 2^-7
+    units there, and transforming them in float32 cancels a translation as large: its depth came
+    out noisy by a hundredth of a unit, which SSPR reads as steps between neighbours."""
+    if not scene.objects:
+        return np.zeros(3)
+    bounds = np.array([obj.mesh.bounds for obj in scene.objects])
+    return (bounds[:, 0].min(axis=0) + bounds[:, 1].max(axis=0)) / 2.0
+
+
+def bake(scene: Scene, origin: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """One interleaved float32 array (position from `origin`, normal, colour) and one uint32 index
+    array for every object. Vertices are split at edges sharper than 30 degrees (trimesh's
+    smooth_shaded), so a box has flat faces and a sphere a smooth one."""
     vertices, indices, offset = [], [], 0
     for obj in scene.objects:
         mesh = obj.mesh.smooth_shaded
         color = np.broadcast_to(np.asarray(obj.color, "f4"), (len(mesh.vertices), 3))
-        vertices.append(np.hstack([mesh.vertices, mesh.vertex_normals, color]).astype("f4"))
+        vertices.append(np.hstack([mesh.vertices - origin, mesh.vertex_normals, color]).astype("f4"))
         indices.append(mesh.faces.astype("u4") + offset)
         offset += len(mesh.vertices)
     if not vertices:
@@ -49,7 +60,8 @@ class ScenePass:
         self.scene = scene
         self.program = shaders.program(ctx, "scene.vert", "scene.frag")
         set_uniforms(self.program, light_uniforms(scene))
-        vertices, indices = bake(scene)
+        self.origin = scene_origin(scene)
+        vertices, indices = bake(scene, self.origin)
         self.vertex_array = None
         if len(indices):
             self.vertices = ctx.buffer(vertices)
@@ -60,7 +72,7 @@ class ScenePass:
     def upload(self, scene: Scene):
         """Take `scene`: the same objects, moved. Their vertices are rewritten in place, so no
         GPU object is made (the viewer moves an object while it is dragged)."""
-        vertices, _ = bake(scene)
+        vertices, _ = bake(scene, self.origin)
         if self.vertex_array is not None:
             self.vertices.write(vertices)
         self.scene = scene
@@ -77,8 +89,11 @@ class ScenePass:
         if self.vertex_array is None:
             return
         self.ctx.enable_only(moderngl.DEPTH_TEST)
-        set_uniforms(self.program, {"clip_from_world": upload_matrix(clip_from_world),
-                                    "clip_plane": clip_plane or (0.0, 0.0, 0.0, 1.0)})
+        world_from_stored = np.eye(4)
+        world_from_stored[:3, 3] = self.origin
+        plane = np.asarray(clip_plane or (0.0, 0.0, 0.0, 1.0), float) @ world_from_stored  # the plane's row vector
+        set_uniforms(self.program, {"clip_from_stored": upload_matrix(clip_from_world @ world_from_stored),
+                                    "clip_plane": tuple(plane)})
         if clip_plane is not None:
             self.ctx.enable_direct(GL_CLIP_DISTANCE0)
         self.vertex_array.render(moderngl.TRIANGLES)

@@ -1,5 +1,5 @@
 """Screen Space Planar Reflection: Clear -> Project -> (Pick) -> Resolve, at RT size
-ceil(W/s) x ceil(H/s).
+ceil(W/s) x ceil(H/s), then Temporal with a history (temporal.py).
 
 Like every reflection method (see passes/__init__.py), it takes the frame's colour and depth and
 gives one texture: premultiplied RGBA in the main camera's screen space. `encoding` picks what
@@ -14,6 +14,9 @@ so each is preceded by the barrier for that storage: SHADER_IMAGE_ACCESS for the
 SHADER_STORAGE for the buffer (where no Project ran, Resolve reads only the clear value). After
 Resolve, the floor pass samples the reflection (TEXTURE_FETCH), and a dump's read-back and the
 next frame's clears must see this frame's shader writes (TEXTURE_UPDATE, BUFFER_UPDATE). The
+temporal pass samples Resolve's image writes (TEXTURE_FETCH, the same barrier) and loads the
+projection buffer, which nothing has written since the barrier before Resolve; the floor pass and
+the next frame's temporal pass sample its image writes (TEXTURE_FETCH again). The
 scene pass draws colour and depth through a framebuffer before Project and Resolve sample them;
 GL orders framebuffer writes before later texture fetches, so that needs no barrier.
 """
@@ -29,6 +32,7 @@ from .pick import PickPass
 from .project import ProjectPass, mirror_uniforms
 from .resolve import ResolvePass
 from .targets import EMPTY_HASH, Layout, SSPRTargets, decode_exact_sources, decode_sources, rt_size
+from .temporal import History, TemporalPass
 
 __all__ = ["SSPR", "SSPRTargets", "decode_exact_sources", "decode_sources", "rt_size"]
 
@@ -45,20 +49,29 @@ class SSPR:
         self.project = ProjectPass(ctx)
         self.pick = PickPass(ctx)
         self.resolve = ResolvePass(ctx)
+        self.temporal = TemporalPass(ctx)
+        self.history = History()
+        self.record_rejection = False  # the viewer's view of where the history was rejected sets it
         self.targets: SSPRTargets | None = None
 
     def run(self, frame: FrameTargets, view: FrameView, params: Params, timer) -> moderngl.Texture:
         size = rt_size(frame.size, params.rt_scale, params.encoding)
-        layout = Layout(size, params.encoding, params.projection_buffer, full_size=size == frame.size)
-        self.targets = remade(self.targets, layout, lambda layout: SSPRTargets(self.ctx, layout),
-                              made_for=lambda targets: targets.layout)
+        keeps_history = params.temporal_history > 0.0
+        layout = Layout(size, params.encoding, params.projection_buffer, full_size=size == frame.size,
+                        history=keeps_history, rejection=keeps_history and self.record_rejection)
+        targets = remade(self.targets, layout, lambda layout: SSPRTargets(self.ctx, layout),
+                         made_for=lambda targets: targets.layout)
+        if targets is not self.targets:
+            self.history.reset()
+        self.targets = targets
+        offset = self.history.next_offset(view, params)  # drops the history where it is not usable
         between_passes = moderngl.SHADER_IMAGE_ACCESS_BARRIER_BIT | (
             moderngl.SHADER_STORAGE_BARRIER_BIT if layout.storage == "ssbo" else 0)
 
         with timer.measure("sspr_clear"):
             self.clear.run(self.targets)
         if view.sees_mirror:
-            uniforms = mirror_uniforms(view, params, layout.size)
+            uniforms = mirror_uniforms(view, params, layout.size, offset)
             with timer.measure("sspr_project"):
                 self.project.run(frame, self.targets, uniforms)
             if layout.encoding == "exact":
@@ -67,15 +80,27 @@ class SSPR:
                     self.pick.run(frame, self.targets, uniforms)
             self.ctx.memory_barrier(between_passes)
         with timer.measure("sspr_resolve"):
-            self.resolve.run(frame, self.targets, params, view)
+            self.resolve.run(frame, self.targets, params, view, offset)
         self.ctx.memory_barrier(moderngl.TEXTURE_FETCH_BARRIER_BIT | moderngl.TEXTURE_UPDATE_BARRIER_BIT
                                 | moderngl.BUFFER_UPDATE_BARRIER_BIT)
-        return self.targets.reflection
+        if not keeps_history:
+            return self.targets.reflection
+        previous = self.history.view
+        with timer.measure("sspr_temporal"):
+            self.temporal.run(frame, self.targets, view, params, previous, offset)
+        self.ctx.memory_barrier(moderngl.TEXTURE_FETCH_BARRIER_BIT | moderngl.TEXTURE_UPDATE_BARRIER_BIT)
+        self.history.remember(view, params)
+        # Without a history the blend is Resolve's reflection itself: show that, bit for bit.
+        return self.targets.history if previous is not None else self.targets.reflection
+
+    def reset_history(self) -> None:
+        self.history.reset()
 
     def release_targets(self):
         if self.targets is not None:
             self.targets.release()
             self.targets = None
+        self.history.reset()
 
     def dump(self) -> dict[str, np.ndarray]:
         layers = self.targets.read_projection()

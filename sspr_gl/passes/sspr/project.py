@@ -31,7 +31,8 @@ SELF_REFLECTION_FOOTPRINTS = 0.05
 CONTINUITY_FOOTPRINTS = 16.0
 
 
-def mirror_uniforms(view: FrameView, params: Params, rt_size: tuple[int, int]) -> dict:
+def mirror_uniforms(view: FrameView, params: Params, rt_size: tuple[int, int],
+                    sample_offset: tuple[int, int] = (0, 0)) -> dict:
     """What glsl/sspr_mirror.glsl reads: Project and Pick set the same."""
     footprint_per_distance = 2.0 / (view.clip_from_eye[1, 1] * rt_size[1])  # clip_from_eye[1, 1] = 1 / tan(fov / 2)
     return {
@@ -44,6 +45,7 @@ def mirror_uniforms(view: FrameView, params: Params, rt_size: tuple[int, int]) -
         "lr_stretch_intensity": params.lr_stretch_intensity,
         "min_height_per_distance": SELF_REFLECTION_FOOTPRINTS * footprint_per_distance,
         "max_depth_step": CONTINUITY_FOOTPRINTS * footprint_per_distance,
+        "sample_offset": sample_offset,
     }
 
 

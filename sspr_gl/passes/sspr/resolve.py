@@ -23,16 +23,21 @@ from .targets import SSPRTargets
 HOLE_MARCH = 2
 
 
+def winner_uniforms(view: FrameView) -> dict:
+    """What glsl/sspr_winner.glsl reads: Resolve and the temporal pass find a texel's source alike."""
+    return {"down_clip": tuple(view.clip_from_world @ (0.0, -1.0, 0.0, 0.0)), "hole_march": HOLE_MARCH}
+
+
 class ResolvePass:
     def __init__(self, ctx: moderngl.Context):
         self.shaders = ShaderVariants(ctx, "sspr_resolve.comp")
 
-    def run(self, frame: FrameTargets, targets: SSPRTargets, params: Params, view: FrameView):
+    def run(self, frame: FrameTargets, targets: SSPRTargets, params: Params, view: FrameView,
+            sample_offset: tuple[int, int] = (0, 0)):
         shader = self.shaders(targets.layout.defines())
         set_uniforms(shader, {"rt_size": targets.size, "fade_vertical": params.fade_vertical,
-                              "fade_horizontal": params.fade_horizontal,
-                              "down_clip": tuple(view.clip_from_world @ (0.0, -1.0, 0.0, 0.0)),
-                              "hole_march": HOLE_MARCH})
+                              "fade_horizontal": params.fade_horizontal, "sample_offset": sample_offset,
+                              **winner_uniforms(view)})
         frame.color.use(TextureUnit.SCENE_COLOR)
         targets.bind_projection()
         targets.reflection.bind_to_image(ImageUnit.OUTPUT, read=False, write=True)

@@ -20,12 +20,15 @@ MAX_RT_SIDE = {"seed": 4096, "exact": 65536}
 
 @dataclass(frozen=True)
 class Layout:
-    """What the projection buffer is for a frame: RT size (w, h), encoding and storage, and
-    whether the RT is the full size (its sources are then neighbouring full-size texels)."""
+    """What the SSPR's targets are for a frame: RT size (w, h), encoding and storage of the
+    projection buffer, whether the RT is the full size (its sources are then neighbouring
+    full-size texels), and whether a temporal history is kept (and its rejection recorded)."""
     size: tuple[int, int]
     encoding: str  # params.ENCODINGS
     storage: str   # params.PROJECTION_BUFFERS
     full_size: bool = False
+    history: bool = False
+    rejection: bool = False
 
     @property
     def layers(self) -> int:
@@ -78,6 +81,13 @@ class SSPRTargets:
         else:
             self.projection = ctx.texture_array((width, height, layout.layers), 1, dtype="u4")  # r32ui
         self.reflection = reflection_texture(ctx, layout.size)
+        if layout.history:
+            # Half floats: a blend of weight w stalls at 0.5 / (1 - w) steps of its storage, which
+            # in 8 bits would be ten levels at w = 0.95.
+            self.history = history_texture(ctx, layout.size)   # the last frame's blend
+            self.blended = history_texture(ctx, layout.size)   # this frame's; the two swap each frame
+        if layout.rejection:
+            self.rejection = ctx.texture(layout.size, 1)       # r8, for the viewer's view of it
 
     @property
     def size(self) -> tuple[int, int]:
@@ -95,9 +105,20 @@ class SSPRTargets:
         width, height = self.layout.size
         return np.frombuffer(self.projection.read(), np.uint32).reshape(self.layout.layers, height, width).copy()
 
+    def swap_history(self):
+        self.history, self.blended = self.blended, self.history
+
     def release(self):
-        self.projection.release()
-        self.reflection.release()
+        for name in ("projection", "reflection", "history", "blended", "rejection"):
+            if hasattr(self, name):
+                getattr(self, name).release()
+
+
+def history_texture(ctx: moderngl.Context, size: tuple[int, int]) -> moderngl.Texture:
+    texture = ctx.texture(size, 4, dtype="f2")
+    texture.filter = (moderngl.LINEAR, moderngl.LINEAR)
+    texture.repeat_x = texture.repeat_y = False
+    return texture
 
 
 def _check_fits(ctx: moderngl.Context, layout: Layout) -> None:

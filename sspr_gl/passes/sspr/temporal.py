@@ -1,0 +1,141 @@
+"""SSPR temporal history (glsl/sspr_temporal.comp), when temporal_history > 0.
+
+Reads: Resolve's reflection of this frame; the projection buffer's winners (each texel's source,
+       as Resolve found it) and the full-size scene depth (where that source is); targets.history,
+       the last frame's blend.
+Writes: targets.blended (half-float RGBA): this frame's reflection blended with the last one's,
+        reprojected through the mirror and clamped to this frame's neighbourhood; with
+        Layout.rejection, targets.rejection (how much of the history the clamp cut away). Then the
+        two swap, so the blend is the next frame's history.
+
+The history is kept only while it belongs to the frame: a cut (the camera turned or moved more
+than a frame of any real camera path would), a resize and any change of a parameter the
+reflection depends on drop it (`History.usable`). A frame without usable history (the first, or
+a single `sspr render`) shows Resolve's reflection, bit for bit, and only seeds the history.
+
+With temporal_jitter at RT scales above 1 each frame of a history samples its sources at another
+full-size texel of their RT texel's block (sample_offset: Project, Pick and Resolve read it), so
+that the history averages the whole block where one frame sees one texel of it.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import functools
+import math
+
+import moderngl
+import numpy as np
+
+from ...gl.bindings import ImageUnit, TextureUnit
+from ...gl.context import upload_matrix
+from ...gl.uniforms import set_uniforms
+from ...params import SPECS, Params
+from ...view import FrameView
+from ..compute import ShaderVariants, dispatch
+from ..floor import FLOOR_PARAMS
+from ..targets import FrameTargets
+from .resolve import winner_uniforms
+from .targets import SSPRTargets
+
+# A frame whose camera turned or moved more than this since the last is a cut: a 60 Hz pan at
+# 15 degrees a frame is 900 degrees a second, a dolly by a quarter of the distance to what the
+# camera looks at in a frame crosses the scene in a few frames.
+CUT_DEGREES = 15.0
+CUT_DISTANCE = 0.25  # of the last camera's distance to its target
+# A clamped history that still differs from this frame's texel by this much (in any channel) is
+# dropped, and trusted in proportion below it (glsl/sspr_temporal.comp).
+HISTORY_DOUBT = 0.5
+
+
+def history_key(params: Params) -> Params:
+    """What must not change for the history to stay: every parameter but the floor pass's own and
+    the history's weight."""
+    return params.replace(temporal_history=0.0, **{name: SPECS[name].default for name in FLOOR_PARAMS})
+
+
+def is_cut(before: FrameView, now: FrameView) -> bool:
+    turned = math.degrees(math.acos(float(np.clip(np.dot(before.camera.forward, now.camera.forward), -1.0, 1.0))))
+    reach = float(np.linalg.norm(np.subtract(before.camera.target, before.camera.position)))
+    moved = float(np.linalg.norm(np.subtract(now.camera.position, before.camera.position)))
+    return turned > CUT_DEGREES or moved > CUT_DISTANCE * reach
+
+
+@functools.cache
+def bayer(size: int) -> np.ndarray:
+    """The ordered-dither matrix of a power-of-two size: each cell's rank, so that every run of
+    ranks is spread over the block."""
+    if size == 1:
+        return np.zeros((1, 1), int)
+    half = bayer(size // 2)
+    return np.block([[4 * half, 4 * half + 2], [4 * half + 3, 4 * half + 1]])
+
+
+def sample_offset(frame: int, rt_scale: int) -> tuple[int, int]:
+    """Where, in full-size texels from the one under its centre, each RT texel samples in the
+    `frame`-th frame of a history: none in the first (so a history's first frame is a frame
+    without one), then every texel of the RT texel's block once in each rt_scale^2 frames, in the
+    ordered-dither order from there, so that the history gathers what one sample misses."""
+    if rt_scale == 1:
+        return (0, 0)
+    ranks = bayer(rt_scale)
+    centre = rt_scale // 2
+    wanted = (ranks[centre, centre] + frame) % rt_scale ** 2
+    y, x = np.argwhere(ranks == wanted)[0]
+    return (int(x) - centre, int(y) - centre)
+
+
+@dataclasses.dataclass
+class History:
+    """The view and parameters the history was made with (None after a reset), and how many
+    frames it has gathered."""
+    view: FrameView | None = None
+    key: Params | None = None
+    frames: int = 0
+
+    def usable(self, view: FrameView, params: Params) -> bool:
+        return (self.view is not None and self.key == history_key(params) and self.view.size == view.size
+                and not is_cut(self.view, view))
+
+    def next_offset(self, view: FrameView, params: Params) -> tuple[int, int]:
+        """This frame's sample offset: a reset (the history not usable) starts the sequence over."""
+        if not (params.temporal_history > 0.0 and self.usable(view, params)):
+            self.reset()
+        return sample_offset(self.frames, params.rt_scale) if params.temporal_jitter == "on" else (0, 0)
+
+    def remember(self, view: FrameView, params: Params) -> None:
+        self.view, self.key, self.frames = view, history_key(params), self.frames + 1
+
+    def reset(self) -> None:
+        self.view = self.key = None
+        self.frames = 0
+
+
+class TemporalPass:
+    shader_file = "sspr_temporal.comp"
+
+    def __init__(self, ctx: moderngl.Context):
+        self.shaders = ShaderVariants(ctx, self.shader_file)
+
+    def run(self, frame: FrameTargets, targets: SSPRTargets, view: FrameView, params: Params,
+            previous: FrameView | None, offset: tuple[int, int]) -> None:
+        """Blend into targets.blended and swap it with targets.history. With no previous view the
+        blend is this frame's reflection alone."""
+        layout = targets.layout
+        shader = self.shaders({**layout.projection_defines(), "RECORD_REJECTION": int(layout.rejection)})
+        set_uniforms(shader, {
+            "rt_size": targets.size, **winner_uniforms(view), "sample_offset": offset,
+            "mirror_clip_from_ndc": upload_matrix(view.mirror_clip_from_ndc),
+            "history_clip_from_ndc": upload_matrix(view.history_clip_from_ndc(previous or view)),
+            "history_weight": params.temporal_history if previous is not None else 0.0,
+            "history_doubt": HISTORY_DOUBT,
+        })
+        targets.reflection.use(TextureUnit.REFLECTION)
+        targets.history.use(TextureUnit.HISTORY)
+        frame.depth.use(TextureUnit.SCENE_DEPTH)
+        targets.bind_projection()
+        targets.blended.bind_to_image(ImageUnit.OUTPUT, read=False, write=True)
+        if layout.rejection:
+            targets.rejection.bind_to_image(ImageUnit.OUTPUT_EXTRA, read=False, write=True)
+        dispatch(shader, targets.size)
+        targets.swap_history()

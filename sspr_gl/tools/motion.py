@@ -1,0 +1,107 @@
+"""Flicker along camera paths: how much a method's error changes from frame to frame.
+
+A still image's error says how far a frame is from the truth; in motion what the eye sees is the
+error changing. For each frame t of a path, e_t is the final image minus the planar reference's
+(metrics' truth, drawn with the same parameters) over the floor; the flicker of a path is the
+mean over frames of the mean over the floor pixels of both frames of |e_t - e_(t-1)| summed over
+RGB. Content that moves with the camera is in both the frame and the reference, so it cancels;
+what is left is the method's own shimmer (texels that snap between sources, holes that open and
+close) and, for a method with history, its lag (ghosts). The error of a path is the mean over its
+frames of the floor RMSE. A cut's own frame changes the view wholesale, so it counts in neither;
+the frames after it show whether a history was dropped (their error is then a fresh frame's).
+
+The paths start from a scene's camera and move per frame by what a slow or a fast real camera
+would: a dolly sideways (camera and target along the camera's right by DOLLY_STEP of their
+distance), an orbit about the target's vertical, a pan (the camera turning in place) and a cut
+(a dolly that jumps to the orbit's far end half-way).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+from collections.abc import Callable
+
+import numpy as np
+
+from ..frame import Renderer
+from ..params import Params
+from ..scene import Camera
+from . import metrics
+
+DOLLY_STEP = 0.002        # of the distance to the target, per frame
+ORBIT_DEGREES = 0.5       # per frame
+PAN_DEGREES = 2.0         # per frame: fast, but no cut (temporal.CUT_DEGREES)
+CUT_ORBIT_DEGREES = 60.0  # where the cut jumps to
+
+
+def _right(camera: Camera) -> np.ndarray:
+    right = np.cross(camera.forward, camera.up)
+    return right / np.linalg.norm(right)
+
+
+def _yawed(vector, degrees: float) -> np.ndarray:
+    angle = math.radians(degrees)
+    x, y, z = vector
+    return np.array([x * math.cos(angle) + z * math.sin(angle), y, -x * math.sin(angle) + z * math.cos(angle)])
+
+
+def dolly(camera: Camera, frames: int) -> list[Camera]:
+    step = _right(camera) * DOLLY_STEP * float(np.linalg.norm(np.subtract(camera.target, camera.position)))
+    return [dataclasses.replace(camera, position=tuple(np.add(camera.position, step * t)),
+                                target=tuple(np.add(camera.target, step * t))) for t in range(frames)]
+
+
+def orbit(camera: Camera, frames: int, degrees: float = ORBIT_DEGREES, start: float = 0.0) -> list[Camera]:
+    target = np.asarray(camera.target, float)
+    offset = np.subtract(camera.position, target)
+    return [dataclasses.replace(camera, position=tuple(target + _yawed(offset, start + degrees * t)))
+            for t in range(frames)]
+
+
+def pan(camera: Camera, frames: int) -> list[Camera]:
+    position = np.asarray(camera.position, float)
+    look = np.subtract(camera.target, position)
+    return [dataclasses.replace(camera, target=tuple(position + _yawed(look, PAN_DEGREES * t))) for t in range(frames)]
+
+
+def cut(camera: Camera, frames: int) -> list[Camera]:
+    half = frames // 2
+    far = orbit(camera, 1, start=CUT_ORBIT_DEGREES)[0]
+    return dolly(camera, half) + dolly(far, frames - half)
+
+
+PATHS: dict[str, Callable[[Camera, int], list[Camera]]] = {"dolly": dolly, "orbit": orbit, "pan": pan, "cut": cut}
+
+
+def cut_frames(path: str, frames: int) -> set[int]:
+    """The frames whose view jumped from the one before."""
+    return {frames // 2} if path == "cut" else set()
+
+
+def measure(renderer: Renderer, size: tuple[int, int], params: Params, path: str, frames: int,
+            camera: Camera | None = None) -> dict:
+    """A method's flicker and error along one path from `camera` (the scene's by default). The
+    method's own state (a history) starts fresh."""
+    cameras = PATHS[path](camera or renderer.scene.camera, frames)
+    method = renderer.method(params.method)
+    method.release_targets()  # a history from an earlier path must not leak into this one
+    truth_params = params.replace(method="planar")
+    floor = renderer.scene.floor
+    errors, rmse, changes = [], [], []
+    for index, view_camera in enumerate(cameras):
+        frame = renderer.render(size, params, view_camera)
+        reference = renderer.render(size, truth_params, view_camera, dump=True)
+        mask = metrics.floor_mask(reference.buffers["depth"], reference.view.clip_from_world, floor)
+        error = frame.final[..., :3].astype(np.float64) - reference.final[..., :3]
+        rmse.append(math.sqrt(float(np.mean(error[mask] ** 2))) if mask.any() else 0.0)
+        if errors and index not in cut_frames(path, frames):
+            previous_error, previous_mask = errors[-1]
+            both = mask & previous_mask
+            if both.any():
+                changes.append(float(np.abs(error - previous_error).sum(axis=-1)[both].mean()))
+        errors.append((error, mask))
+    after = [rmse[index] for index in range(len(rmse)) if index - 1 in cut_frames(path, frames)]
+    return {"path": path, "frames": frames, "flicker": float(np.mean(changes)) if changes else 0.0,
+            "rmse_floor": float(np.mean(rmse)), "rmse_per_frame": rmse,
+            **({"rmse_after_cut": after[0]} if after else {})}

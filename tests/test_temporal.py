@@ -1,0 +1,127 @@
+"""The SSPR's temporal history: a single frame is untouched by it, a still camera converges, a cut,
+a resize and a parameter change drop it, a moved object's ghost goes within a few frames, the
+flicker metric reads what it claims, and no valid parameters give NaN."""
+
+import textwrap
+
+import numpy as np
+import pytest
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+from support import BOX_SCENE
+
+from sspr_gl.frame import Renderer
+from sspr_gl.gl.memory import held_memory
+from sspr_gl.params import SPECS
+from sspr_gl.passes.sspr.temporal import CUT_DEGREES, sample_offset
+from sspr_gl.scene.loader import load_scene_text
+from sspr_gl.tools import motion
+
+SIZE = (160, 90)
+
+
+@pytest.fixture
+def renderer(ctx):
+    """A renderer of its own per test: the history lives in its SSPR method."""
+    return Renderer(ctx, load_scene_text(textwrap.dedent(BOX_SCENE.format(extra="")), "box"))
+
+
+def with_history(renderer, weight=0.9, **changes):
+    return renderer.scene.params.replace(temporal_history=weight, **changes)
+
+
+@pytest.mark.parametrize("rt_scale", [1, 4])
+def test_a_single_frame_is_the_frame_without_history(renderer, rt_scale):
+    without = renderer.render(SIZE, renderer.scene.params.replace(rt_scale=rt_scale))
+    renderer.method("sspr").release_targets()
+    first = renderer.render(SIZE, with_history(renderer, rt_scale=rt_scale, temporal_jitter="on"))
+    np.testing.assert_array_equal(first.final, without.final)
+    np.testing.assert_array_equal(first.reflection, without.reflection)
+
+
+@pytest.mark.parametrize("rt_scale", [1, 4])
+def test_a_still_camera_converges_to_its_own_frame(renderer, rt_scale):
+    params = with_history(renderer, rt_scale=rt_scale)
+    frames = [renderer.render(SIZE, params).reflection for _ in range(8)]
+    changes = [np.abs(b - a).max() for a, b in zip(frames, frames[1:], strict=False)]
+    assert changes[-1] == 0.0  # it stopped changing ...
+    np.testing.assert_allclose(frames[-1], frames[0], atol=1e-3)  # ... at the frame itself (half floats)
+
+
+def test_a_cut_a_resize_and_a_parameter_change_drop_the_history(renderer):
+    params = with_history(renderer)
+    camera = renderer.scene.camera
+    for _ in range(3):
+        renderer.render(SIZE, params)
+    sspr = renderer.method("sspr")
+    assert sspr.history.frames == 3
+    turned = motion.pan(camera, 2)[1]
+    far_turn = motion.orbit(camera, 2, degrees=CUT_DEGREES * 2)[1]  # turns the view past a cut
+    for change in (lambda: renderer.render(SIZE, params, far_turn),
+                   lambda: renderer.render((SIZE[0] + 8, SIZE[1]), params),
+                   lambda: renderer.render(SIZE, params.replace(fade_vertical=0.2)),
+                   lambda: renderer.render(SIZE, params.replace(rt_scale=2))):
+        renderer.render(SIZE, params)
+        renderer.render(SIZE, params, turned)  # a pan is no cut
+        assert sspr.history.frames >= 2
+        change()
+        assert sspr.history.frames == 1  # the frame after a drop is the history's first
+    # The floor's own parameters and the weight change nothing the history holds.
+    renderer.render(SIZE, params)
+    renderer.render(SIZE, params.replace(noise_intensity=0.02, sspr_intensity=0.5, temporal_history=0.5))
+    assert sspr.history.frames == 2
+
+
+def test_the_history_holds_memory_only_while_it_is_on(renderer):
+    renderer.render(SIZE, renderer.scene.params)
+    names = {row["name"] for row in held_memory(renderer.method("sspr"))}
+    assert names == {"targets.projection", "targets.reflection"}
+    renderer.render(SIZE, with_history(renderer))
+    rows = {row["name"]: row for row in held_memory(renderer.method("sspr"))}
+    assert {"targets.history", "targets.blended"} <= set(rows)
+    assert rows["targets.history"]["bytes"] == SIZE[0] * SIZE[1] * 8  # half-float RGBA
+    renderer.render(SIZE, renderer.scene.params)
+    assert {row["name"] for row in held_memory(renderer.method("sspr"))} == names
+
+
+def test_a_moved_object_leaves_no_ghost_after_a_few_frames(renderer, ctx):
+    params = with_history(renderer, 0.9)
+    for _ in range(6):
+        before = renderer.render(SIZE, params).reflection
+    moved = renderer.scene.with_object_moved("box", (0.6, 0.0, 0.0))
+    renderer.use_scene(moved)
+    without = Renderer(ctx, renderer.scene)  # moved the same way, so stored from the same origin
+    without.use_scene(moved)
+    fresh = without.render(SIZE, params.replace(temporal_history=0.0)).reflection
+    assert (np.abs(before - fresh).max(axis=-1) > 0.1).mean() > 0.01  # the move shows
+    errors = [np.abs(renderer.render(SIZE, params).reflection - fresh).max(axis=-1) for _ in range(4)]
+    assert (errors[-1] > 0.1).mean() < 0.001  # within four frames the old place is gone
+
+
+def test_jitter_walks_every_texel_of_the_block_and_starts_at_the_centre():
+    assert sample_offset(5, 1) == (0, 0)
+    for rt_scale in (2, 4, 8):
+        offsets = [sample_offset(frame, rt_scale) for frame in range(rt_scale ** 2)]
+        assert offsets[0] == (0, 0)
+        half = rt_scale // 2
+        assert sorted(offsets) == [(x, y) for x in range(-half, rt_scale - half) for y in range(-half, rt_scale - half)]
+
+
+def test_flicker_is_zero_for_a_still_path_and_grows_with_a_shimmer(renderer):
+    still = motion.measure(renderer, SIZE, renderer.scene.params, "dolly", 1)
+    assert still["flicker"] == 0.0
+    moving = motion.measure(renderer, SIZE, renderer.scene.params.replace(rt_scale=4), "pan", 6)
+    assert moving["flicker"] > 0.0 and len(moving["rmse_per_frame"]) == 6
+    cut = motion.measure(renderer, SIZE, with_history(renderer), "cut", 6)
+    assert "rmse_after_cut" in cut
+
+
+@settings(max_examples=15, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
+@given(weight=st.floats(0.0, SPECS["temporal_history"].high), rt_scale=st.sampled_from(SPECS["rt_scale"].choices),
+       jitter=st.sampled_from(SPECS["temporal_jitter"].choices), encoding=st.sampled_from(SPECS["encoding"].choices),
+       frames=st.integers(1, 5))
+def test_no_valid_history_setting_gives_nan(renderer, weight, rt_scale, jitter, encoding, frames):
+    params = with_history(renderer, weight, rt_scale=rt_scale, temporal_jitter=jitter, encoding=encoding)
+    for camera in motion.dolly(renderer.scene.camera, frames):
+        frame = renderer.render((48, 32), params, camera)
+        assert np.isfinite(frame.reflection).all() and np.isfinite(frame.final).all()
