@@ -21,7 +21,8 @@ layout(binding = TEXTURE_HISTORY) uniform sampler2D history;        // RT size: 
 layout(binding = TEXTURE_SCENE_DEPTH) uniform sampler2D scene_depth; // full size
 layout(rgba16f, binding = IMAGE_OUTPUT) uniform writeonly image2D blended;
 #if RECORD_REJECTION
-// How much of the history the clamp cut away (RGBA distance), 1 where there was none to use.
+// How much of the history the clamp cut away (RGBA distance); 1 where something shows and there
+// was no history to use, 0 where nothing shows.
 layout(r8, binding = IMAGE_OUTPUT_EXTRA) uniform writeonly image2D rejection;
 #endif
 uniform mat4 mirror_clip_from_ndc;   // this frame's image of a source (view.py)
@@ -34,7 +35,7 @@ void main() {
     if (any(greaterThanEqual(texel, rt_size))) return;
     vec4 here = texelFetch(current, texel, 0);
     vec4 result = here;
-    float rejected = 1.0;
+    float rejected = here.a > 0.0 ? 1.0 : 0.0;  // all of it where something shows and no history is used
 
     // Weight 0: no history to use (it may hold anything, NaN included), only to seed.
     if (history_weight > 0.0) {

@@ -233,12 +233,25 @@ def test_leaving_the_ceiling_views_frees_their_memory(viewer):
     assert holding() == []
 
 
+def test_the_rejection_view_shows_where_a_moved_history_was_cut(viewer):
+    assert "rejection" not in viewer.state.modes()  # no history, nothing to reject
+    viewer.state.set("temporal_history", 0.9)
+    viewer.state.set_mode("rejection")
+    first = scene_part(draw(viewer))
+    assert first[..., 0].max() > 0.9  # the first frame has no history to use: red where anything shows
+    still = scene_part(draw(viewer))
+    assert still[..., 0].mean() < 0.2 * first[..., 0].mean()  # a still camera keeps it
+    viewer.state.set_mode("final")
+    draw(viewer)
+    assert not hasattr(viewer.renderer.method("sspr").targets, "rejection")
+
+
 def test_views_the_method_lacks_fall_back_to_the_final_image(viewer):
     viewer.state.set_mode("hash")
     viewer.state.set("method", "ssr")
     assert "hash" not in viewer.state.modes()
     assert viewer.state.shown_mode == "final"
-    assert set(viewer.state.modes()) == set(DISPLAY_MODES) - {"hash"}
+    assert set(viewer.state.modes()) == set(DISPLAY_MODES) - {"hash", "rejection"}
 
 
 def test_resizing_many_times_keeps_the_gpu_objects_constant(viewer, ctx, monkeypatch):

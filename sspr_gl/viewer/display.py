@@ -5,8 +5,9 @@ Reads: the Renderer's FrameTargets (final image), the method's reflection, the S
        buffer (decoded by glsl/viewer_hash.frag), and for the reference modes the planar final.
 Writes: the whole of the given framebuffer.
 
-Modes (state.DISPLAY_MODES): the final image; the reflection alone (unpremultiplied); the decoded
-hash; and, drawn only while one of them is on, the planar reference, the error heat map against
+Modes (state.DISPLAY_MODES): the final image; the reflection alone (unpremultiplied: with a
+temporal history, the history itself); the decoded hash; where the history was rejected (red: how
+much of it the clamp cut away, full red where there was none to use); and, drawn only while one of them is on, the planar reference, the error heat map against
 it (per pixel on the GPU: tools/metrics.py's FLIP is far too slow per frame), the split screen,
 the ceiling (the best any screen-space method could show from this frame's colour) and the
 ceiling's own error against the reference: what no screen-space method can get right. Where the
@@ -59,6 +60,8 @@ class Display:
         size = framebuffer.size
         mode = state.shown_mode
         renderer.keep_only_methods({state.params.method, *(["planar"] if mode in NEEDS_REFERENCE else [])})
+        if state.params.method == "sspr":
+            renderer.method("sspr").record_rejection = mode == "rejection"  # its r8 target only while shown
         if mode in NEEDS_REFERENCE:
             renderer.draw(size, state.params.replace(method="planar"), state.camera, timer=NoTimer())
             self.reference = remade(self.reference, size, lambda size: self.ctx.texture(size, 4))
@@ -82,6 +85,7 @@ class Display:
         image, other, show = {
             "final": (final, None, "image"),
             "reflection": (renderer.reflection, None, "unpremultiply"),
+            "rejection": (sspr_targets(renderer).rejection if mode == "rejection" else None, None, "image"),
             "reference": (self.reference, None, "image"),
             "error": (final, self.reference, "error"),
             "split": (final, self.reference, "split"),

@@ -21,6 +21,7 @@ DISPLAY_MODES = {
     "final": "Final image",
     "reflection": "Reflection only",
     "hash": "Decoded hash (SSPR)",
+    "rejection": "History rejected (SSPR with history)",
     "reference": "Planar reference",
     "error": "Error vs planar",
     "split": "Split: method | planar",
@@ -61,8 +62,11 @@ class ViewerState:
         self.set(name, getattr(parsed, name))
 
     def modes(self) -> list[str]:
-        """The display modes this method has: the decoded hash exists only for SSPR."""
-        return [mode for mode in DISPLAY_MODES if mode != "hash" or self.params.method == "sspr"]
+        """The display modes this method has: the decoded hash exists only for SSPR, the history's
+        rejection only for SSPR with a history."""
+        sspr = self.params.method == "sspr"
+        return [mode for mode in DISPLAY_MODES if (mode != "hash" or sspr)
+                and (mode != "rejection" or (sspr and self.params.temporal_history > 0.0))]
 
     def set_mode(self, mode: str) -> None:
         if mode not in DISPLAY_MODES:
