@@ -251,6 +251,9 @@ def build_parser() -> Parser:
                         help="a budget relative to the machine: F times the scene pass's time, measured "
                              "in the same run (e.g. 0.5)")
     tuner.add_argument("--trials", type=positive_int_argument, default=100, metavar="N", help="trials (default 100)")
+    tuner.add_argument("--flicker-weight", type=positive_float_argument, metavar="W",
+                       help="count flicker too: the error plus W times the mean flicker (docs/reference.md) on "
+                            "a short dolly from each camera")
     tuner.add_argument("--params", metavar="a,b,...",
                        help="the parameters to search, comma-separated (default: " + ", ".join(tune.DEFAULT_SEARCH)
                             + ")")
@@ -398,7 +401,8 @@ def run_tune(args) -> None:
         tuned.append(tune.TunedScene(scene, start, cameras))
     start, default = tune.start_and_default(scenes, args.assignments, search, Path.cwd())
     plan = tune.Plan(size=args.size, trials=args.trials, seed=args.seed, search=search,
-                     budget_ms=args.budget_ms, budget_fraction=args.budget_fraction)
+                     budget_ms=args.budget_ms, budget_fraction=args.budget_fraction,
+                     flicker_weight=args.flicker_weight or 0.0)
     ctx = create_headless_context(args.gl_backend)
     try:
         with report.Interruption() as interruption:

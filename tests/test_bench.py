@@ -6,14 +6,16 @@ import json
 from PIL import Image
 from support import run_sspr
 
-from sspr_gl.tools.bench import configurations
+from sspr_gl.tools import motion
+from sspr_gl.tools.bench import MOTION_CONFIGS, configurations
 
 
 def test_quick_bench_writes_report_results_and_plots(tmp_path):
     out = tmp_path / "bench"
     result = run_sspr("bench", "--quick", "--sizes", "48x32", "--scenes", "default", "--runs", "1", "--out", out)
     assert result.returncode == 0, result.stderr
-    assert sorted(p.name for p in out.iterdir()) == ["report.md", "results.json", "scaling.png", "speed_vs_error.png"]
+    assert sorted(p.name for p in out.iterdir()) == ["flicker_vs_cost.png", "report.md", "results.json", "scaling.png",
+                                                    "speed_vs_error.png"]
 
     data = json.loads((out / "results.json").read_text())
     assert data["device"]["GL_RENDERER"] and data["clock"]
@@ -29,6 +31,12 @@ def test_quick_bench_writes_report_results_and_plots(tmp_path):
         m = row["metrics"]
         if m["gap_db"] is not None:
             assert m["gap_db"] == m["ceiling"]["psnr_available"] - m["psnr_available"]
+
+    # Motion: every motion setting along every path, its flicker and error, and the frame after the cut.
+    assert [(row["label"], row["path"]) for row in data["motion"]] == [
+        (setting["label"], path) for setting in MOTION_CONFIGS for path in motion.PATHS]
+    assert all(row["flicker"] >= 0 and row["rmse_floor"] > 0 for row in data["motion"])
+    assert all(("rmse_after_cut" in row) == (row["path"] == "cut") for row in data["motion"])
 
     # Nothing hidden: every method but the truth, at the first size, with the hiding settings off.
     hidden = data["nothing_hidden"]
@@ -56,10 +64,11 @@ def test_quick_bench_writes_report_results_and_plots(tmp_path):
     assert data["device"]["GL_RENDERER"] in report and data["clock"] in report
     assert report.count("| default | 48x32 |") == (len(labels) + len(hidden) + 1 + len(sspr_rows) + 1
                                                    + len(data["cpu_side"]))
-    for section in ("## Gap to the ceiling, nothing hidden", "## Against the bandwidth baseline", "## GPU memory",
+    for section in ("## Gap to the ceiling, nothing hidden", "## Motion: flicker along camera paths",
+                    "## Against the bandwidth baseline", "## GPU memory",
                     "SSPR cheaper than planar", "rt_scale 2 ns/texel", "## CPU side per frame"):
         assert section in report
-    for name in ("speed_vs_error.png", "scaling.png"):
+    for name in ("speed_vs_error.png", "scaling.png", "flicker_vs_cost.png"):
         with Image.open(out / name) as image:
             assert image.size[0] > 400
 

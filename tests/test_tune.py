@@ -250,3 +250,14 @@ def test_bad_tune_input_exits_2_with_one_message_and_writes_nothing(tmp_path, ca
     assert code == 2
     assert stderr.count("\n") == 1 and fragment in stderr
     assert not out.exists()
+
+
+def test_a_flicker_weight_adds_the_flicker_of_a_short_dolly_to_the_error(ctx):
+    scene = load_scene("default")
+    cameras = tune.sample_cameras(scene.camera, scene.floor.height, 2, seed=0)
+    plan = small_plan(trials=3, search=tune.search_specs(["rt_scale"]), flicker_weight=2.0)
+    data = run(ctx, scene, scene.params, cameras, plan)
+    for trial in data["trials"]:
+        assert len(trial["flickers"]) == 2 and all(f > 0 for f in trial["flickers"])
+        assert trial["error"] == pytest.approx(np.mean(trial["errors"]) + 2.0 * np.mean(trial["flickers"]))
+    assert "plus 2 x the mean flicker" in tune.report_markdown(data)

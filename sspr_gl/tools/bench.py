@@ -7,8 +7,10 @@ timed SSPR frame it times the bandwidth baseline (tools/bandwidth_baseline.py) a
 size. Then it measures how the reflection's cost grows with the triangle count at every size
 (SSPR's should stay flat, the planar re-render's should grow; where they cross), with the
 resolution (cost per pixel), and what a frame costs the CPU in Python
-(timing.cpu_side_per_frame). Every error is also set beside the ceiling's (tools/ceiling.py: what
-no screen-space method can beat from the same colour image), and a section measures each method
+(timing.cpu_side_per_frame); and in motion, each setting's flicker along camera paths
+(tools/motion.py), with and without a temporal history. Every error is also set beside the
+ceiling's (tools/ceiling.py: what no screen-space method can beat from the same colour image),
+and a section measures each method
 with nothing hidden (metrics.NOTHING_HIDDEN: no bump, fades or stretch), where its gap to the
 ceiling and the classes of its error (holes, edges, interior) are its reconstruction's alone.
 
@@ -25,6 +27,7 @@ from pathlib import Path
 
 from matplotlib.figure import Figure
 
+from .. import resources
 from ..frame import Renderer
 from ..gl.context import renderer_info
 from ..gl.memory import held_memory
@@ -32,13 +35,29 @@ from ..passes import REFLECTION_METHODS
 from ..passes.targets import scaled_size
 from ..scene import Camera, Floor, Light, Scene, SceneObject, load_scene, primitives
 from ..timing import cpu_side_per_frame, time_frames, timer_for
-from . import metrics, report
+from . import metrics, motion, report
 from .bandwidth_baseline import BandwidthBaseline
 from .report import markdown_table, table_number
 
-FIGURES = ("speed_vs_error.png", "scaling.png")
+FIGURES = ("speed_vs_error.png", "scaling.png", "flicker_vs_cost.png")
 OUTPUTS = (report.REPORT, report.RECORD, *FIGURES)
 BASELINE = "bandwidth_baseline"
+
+
+def setting(method: str, **settings) -> dict:
+    """A measured setting: a method and the parameters it changes, labelled by both."""
+    return {"label": " ".join([method, *(f"{key}={value}" for key, value in settings.items())]), "method": method,
+            "settings": settings}
+
+
+# The motion section's settings: SSPR at each RT scale without and with a history (and jitter),
+# and SSR's best setting of the speed table.
+MOTION_CONFIGS = [setting("sspr", rt_scale=1), setting("sspr", rt_scale=2), setting("sspr", rt_scale=4),
+                  setting("sspr", rt_scale=1, temporal_history=0.8), setting("sspr", rt_scale=2, temporal_history=0.8),
+                  setting("sspr", rt_scale=4, temporal_history=0.8),
+                  setting("sspr", rt_scale=4, temporal_history=0.8, temporal_jitter="on"),
+                  setting("ssr", rt_scale=2, ssr_stride=4.0)]
+MOTION_SIZE = (480, 270)
 
 
 @dataclass(frozen=True)
@@ -48,15 +67,19 @@ class Plan:
     warmup: int
     runs: int
     sphere_subdivisions: tuple[int, ...]  # the triangle-count series: 12 spheres at each
+    motion_frames: int                    # per camera path
+    motion_size: tuple[int, int]
 
     @classmethod
     def make(cls, scenes, sizes, quick: bool, runs: int | None) -> Plan:
         return cls(
-            scenes=scenes or (["default", "hall"] if quick else ["default", "hall", "dense"]),
+            scenes=scenes or (["default", "hall"] if quick else resources.shipped_scene_names()),
             sizes=sizes or ([(320, 180)] if quick else [(640, 360), (1280, 720)]),
             warmup=1 if quick else 3,
             runs=runs or (3 if quick else 15),
             sphere_subdivisions=(3, 4, 5) if quick else (3, 4, 5, 6),
+            motion_frames=4 if quick else 24,
+            motion_size=(sizes or [(320, 180)])[0] if quick else MOTION_SIZE,
         )
 
     @property
@@ -74,17 +97,13 @@ class Plan:
 
 def configurations() -> list[dict]:
     """Every reflection method at each of its bench settings."""
-    configs = []
-    for name, method in REFLECTION_METHODS.items():
-        for settings in method.bench_settings:
-            label = " ".join([name, *(f"{key}={value}" for key, value in settings.items())])
-            configs.append({"label": label, "method": name, "settings": settings})
-    return configs
+    return [setting(name, **settings) for name, method in REFLECTION_METHODS.items()
+            for settings in method.bench_settings]
 
 
 def default_configurations() -> list[dict]:
     """One configuration per method, at the scene's own settings, for the scaling series."""
-    return [{"label": name, "method": name, "settings": {}} for name in REFLECTION_METHODS]
+    return [setting(name) for name in REFLECTION_METHODS]
 
 
 def scaling_scene(subdivisions: int) -> Scene:
@@ -115,9 +134,10 @@ def run(ctx, plan: Plan, command: str, interruption: report.Interruption) -> dic
     data = report.run_data("sspr bench", renderer_info(ctx), timer_for(ctx).clock, command)
     data.update({"warmup_frames": plan.warmup, "timed_runs": plan.runs, "statistic": "median per pass",
                  "reference": "planar reflection at full size", "results": [], "triangle_scaling": [],
-                 "nothing_hidden": [], "crossover": [], "resolution_scaling": [], "cpu_side": []})
+                 "nothing_hidden": [], "motion": [], "crossover": [], "resolution_scaling": [], "cpu_side": []})
     configs, scaling_configs = configurations(), default_configurations()
     jobs = (len(plan.scenes) * len(plan.sizes) * len(configs) + len(plan.scenes) * len(_hiding_configs(configs))
+            + len(plan.scenes) * len(MOTION_CONFIGS)
             + len(plan.sphere_subdivisions) * len(plan.sizes) * len(scaling_configs)
             + len(plan.resolution_series) * len(scaling_configs)
             + len(plan.cpu_sizes) * len(scaling_configs))
@@ -135,6 +155,7 @@ def run(ctx, plan: Plan, command: str, interruption: report.Interruption) -> dic
         try:
             _speed_against_error(ctx, plan, configs, data["results"], step)
             _nothing_hidden(ctx, plan, _hiding_configs(configs), data["nothing_hidden"], step)
+            _motion(ctx, plan, data["motion"], step)
             _triangle_scaling(ctx, plan, scaling_configs, data["triangle_scaling"], step)
             data["crossover"] = crossovers(data["triangle_scaling"])
             _resolution_scaling(ctx, plan, scaling_configs, data["resolution_scaling"], step)
@@ -184,6 +205,21 @@ def _nothing_hidden(ctx, plan: Plan, configs, rows: list, step) -> None:
             frame = renderer.render(size, params, dump=True)
             scores, _, truth = metrics.against_reference(renderer, frame, truth)
             rows.append({"scene": scene_name, "size": list(size), **config, "metrics": scores})
+
+
+def _motion(ctx, plan: Plan, rows: list, step) -> None:
+    """Flicker and error of each motion setting along every camera path (tools/motion.py), and
+    its cost at the same size."""
+    for scene_name in plan.scenes:
+        renderer = Renderer(ctx, load_scene(scene_name))
+        for config in MOTION_CONFIGS:
+            step(f"{scene_name} motion {config['label']}")
+            params = renderer.scene.params.replace(method=config["method"], **config["settings"])
+            times = time_frames(renderer, plan.motion_size, params, plan.warmup, plan.runs)
+            for path in motion.PATHS:
+                measured = motion.measure(renderer, plan.motion_size, params, path, plan.motion_frames)
+                rows.append({"scene": scene_name, "size": list(plan.motion_size), **config, **measured,
+                             "reflection_ms": times["reflection_ms"], "passes_ms": times["passes_ms"]})
 
 
 def _triangle_scaling(ctx, plan: Plan, configs, rows: list, step) -> None:
@@ -297,7 +333,8 @@ def report_markdown(data: dict) -> str:
           table_number(row["frame_ms"], 2), *_metric_cells(row["metrics"])] for row in data["results"]),
         numeric_from=3)
     lines += ["![speed against error](speed_vs_error.png)", ""]
-    lines += _nothing_hidden_section(data) + _baseline_section(data) + _memory_section(data) + _triangle_section(data)
+    lines += _nothing_hidden_section(data) + _motion_section(data) + _baseline_section(data)
+    lines += _memory_section(data) + _triangle_section(data)
     lines += _resolution_section(data) + ["![scaling](scaling.png)", ""] + _cpu_section(data)
     return "\n".join(lines)
 
@@ -335,6 +372,26 @@ def _nothing_hidden_section(data: dict) -> list[str]:
     return lines + markdown_table(["scene", "size", "method", "holes", "PSNR avail", "gap dB",
                                    *(f"{name} RMSE (share)" for name in metrics.ERROR_CLASSES)],
                                   rows, numeric_from=3) + [""]
+
+
+def _motion_section(data: dict) -> list[str]:
+    if not data["motion"]:
+        return []
+    first = data["motion"][0]
+    lines = ["## Motion: flicker along camera paths", "",
+             f"At {_size(first['size'])}, {first['frames']} frames per path from each scene's camera "
+             f"(tools/motion.py): a sideways dolly ({motion.DOLLY_STEP:.1%} of the distance to the target per "
+             f"frame), an orbit ({motion.ORBIT_DEGREES:g} degrees per frame), a pan ({motion.PAN_DEGREES:g} degrees "
+             f"per frame) and a cut half-way through a dolly. *Flicker*: the mean over frames and floor pixels of "
+             f"|e_t - e_(t-1)|, RGB summed, where e is the final image minus the planar reference's; *RMSE*: the "
+             f"mean of each frame's floor RMSE; *after cut*: the floor RMSE of the frame after the cut (a history "
+             f"dropped makes it a fresh frame's). ms: the reflection's, at this size.", ""]
+    rows = [[row["scene"], row["path"], row["label"], table_number(row["flicker"], 5),
+             table_number(row["rmse_floor"], 4), table_number(row.get("rmse_after_cut"), 4),
+             table_number(row["reflection_ms"], 2)] for row in data["motion"]]
+    lines += markdown_table(["scene", "path", "setting", "flicker", "RMSE floor", "after cut", "reflection ms"], rows,
+                            numeric_from=3)
+    return lines + ["![flicker against cost](flicker_vs_cost.png)", ""]
 
 
 def _baseline_section(data: dict) -> list[str]:
@@ -470,6 +527,29 @@ def plot_speed_vs_error(data: dict, path: Path):
     report.save_figure(figure, path)
 
 
+def plot_flicker_vs_cost(data: dict, path: Path):
+    """One panel per camera path: each motion setting's flicker against its reflection time, a
+    point per scene (down and left is better)."""
+    paths = list(motion.PATHS)
+    figure = Figure(figsize=(3.6 * len(paths), 4.0))
+    panels = figure.subplots(1, len(paths), squeeze=False)[0]
+    labels = [config["label"] for config in MOTION_CONFIGS]
+    for row in data["motion"]:
+        axes = panels[paths.index(row["path"])]
+        axes.scatter(row["reflection_ms"], row["flicker"], color=f"C{labels.index(row['label']) % 10}", s=30,
+                     edgecolor="black", linewidth=0.4, label=row["label"])
+    for axes, name in zip(panels, paths, strict=True):
+        report.style_axes(axes, x_log=bool(data["motion"]), y_log=bool(data["motion"]), title=name,
+                          xlabel="reflection ms per frame (log)", ylabel="flicker (log)" if name == paths[0] else "")
+    handles = {label: handle for axes in panels for handle, label in zip(*axes.get_legend_handles_labels(),
+                                                                           strict=True)}
+    if handles:
+        figure.legend(handles.values(), handles.keys(), loc="lower center", ncol=4, fontsize=7)
+    figure.suptitle(f"Flicker against cost (a point per scene) on {report.device_caption(data)}", fontsize=8)
+    figure.tight_layout(rect=(0, 0.12, 1, 1))
+    report.save_figure(figure, path)
+
+
 def plot_scaling(data: dict, path: Path):
     figure = Figure(figsize=(10, 4))
     by_triangles, by_pixels = figure.subplots(1, 2)
@@ -493,4 +573,5 @@ def plot_scaling(data: dict, path: Path):
 def write(directory: Path, data: dict) -> None:
     report.write_report(directory, data, report_markdown(data), owned=OUTPUTS, figures={
         "speed_vs_error.png": lambda path: plot_speed_vs_error(data, path),
-        "scaling.png": lambda path: plot_scaling(data, path)})
+        "scaling.png": lambda path: plot_scaling(data, path),
+        "flicker_vs_cost.png": lambda path: plot_flicker_vs_cost(data, path)})

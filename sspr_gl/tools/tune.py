@@ -69,7 +69,7 @@ from ..preset import preset_toml
 from ..scene import Camera, Scene, scene_name
 from ..scene.loader import Table, read_camera, read_toml
 from ..timing import time_frames, timer_for
-from . import metrics, report
+from . import metrics, motion, report
 from .report import markdown_table, table_number
 
 TRIALS = "trials.json"
@@ -92,6 +92,8 @@ PITCH_DEGREES = 6.0
 COST_ROUNDS = 3
 COST_WARMUP_FRAMES = 1
 COST_TIMED_FRAMES = 3
+# With a flicker weight, each camera's flicker (tools/motion.py) is measured on a dolly this long.
+FLICKER_FRAMES = 6
 
 
 @dataclass(frozen=True)
@@ -102,6 +104,7 @@ class Plan:
     search: tuple[Spec, ...]
     budget_ms: float | None = None        # absolute, or
     budget_fraction: float | None = None  # of the scene pass's time
+    flicker_weight: float = 0.0           # of the flicker on a short dolly, added to the error
 
 
 def search_specs(names: list[str] | None) -> tuple[Spec, ...]:
@@ -190,8 +193,10 @@ def start_and_default(scenes: list[Scene], assignments: list[str], search, cwd: 
 
 
 class Objective:
-    def __init__(self, ctx, size, scenes: list[TunedScene], start: dict, default: dict, search: tuple[Spec, ...]):
+    def __init__(self, ctx, size, scenes: list[TunedScene], start: dict, default: dict, search: tuple[Spec, ...],
+                 flicker_weight: float = 0.0):
         self.size = size
+        self.flicker_weight = flicker_weight
         self.start, self.default = start, default
         self.search = search
         # A range that holds the start and the defaults, which begin the search.
@@ -261,17 +266,29 @@ class Objective:
             errors.append(error)
         return errors
 
+    def flickers(self, values: dict) -> list[float]:
+        """Per camera, the flicker on a dolly of FLICKER_FRAMES from it; none without a weight."""
+        if not self.flicker_weight:
+            return []
+        return [motion.measure(view.renderer, self.size, view.start.replace(**values), "dolly", FLICKER_FRAMES,
+                               view.camera)["flicker"] for view in self.views]
+
+    def score(self, errors: list[float], flickers: list[float]) -> float:
+        """The objective: the mean error, plus the weighted mean flicker."""
+        return statistics.fmean(errors) + (self.flicker_weight * statistics.fmean(flickers) if flickers else 0.0)
+
     def __call__(self, trial: optuna.Trial) -> float:
         values = {spec.name: self._suggest(trial, spec) for spec in self.search}
-        errors = self.errors(values)
+        errors, flickers = self.errors(values), self.flickers(values)
         cost_ms = self.cost_ms(values)
         trial.set_user_attr("errors", errors)
+        trial.set_user_attr("flickers", flickers)
         trial.set_user_attr("cost_ms", cost_ms)
         if self.budget_ms is not None:
             # 1 over the budget, 0 within (feasible): binary, so that the measured times reach the
             # search only through which settings are within the budget.
             trial.set_constraint("budget", float(cost_ms > self.budget_ms))
-        return statistics.fmean(errors)
+        return self.score(errors, flickers)
 
     def evaluations(self, values: dict) -> list[dict]:
         """Every metric (metrics.evaluate) of the searched `values` against the truth, per camera."""
@@ -305,7 +322,7 @@ def run(ctx, scenes: list[TunedScene], start: dict, default: dict, plan: Plan, c
     # The progress bar says what each trial did; optuna's warnings are only of failed trials, and a
     # trial fails only when a second Ctrl-C stops it (any other error ends the run).
     optuna.logging.set_verbosity(optuna.logging.ERROR)
-    objective = Objective(ctx, plan.size, scenes, start, default, plan.search)
+    objective = Objective(ctx, plan.size, scenes, start, default, plan.search, plan.flicker_weight)
     combinations = math.prod(len(spec.choices) for spec in objective.choice_specs)
     with report.progress(combinations * COST_ROUNDS, "sspr tune: costs") as bar:
         objective.measure_costs(bar, interruption)
@@ -350,8 +367,10 @@ def run(ctx, scenes: list[TunedScene], start: dict, default: dict, plan: Plan, c
         "costs": [{"choices": dict(zip((s.name for s in objective.choice_specs), values, strict=True)),
                    "reflection_ms": ms}
                   for values, ms in objective.costs.items()],
+        "flicker_weight": plan.flicker_weight,
         "trials": [{"number": t.number, "params": t.params, "error": t.value, "errors": t.user_attrs["errors"],
-                    "cost_ms": t.user_attrs["cost_ms"], "feasible": _feasible(t, budget_ms)} for t in trials],
+                    "flickers": t.user_attrs["flickers"], "cost_ms": t.user_attrs["cost_ms"],
+                    "feasible": _feasible(t, budget_ms)} for t in trials],
         "best_trial": best_trial.number,
         "settings": {name: _setting(objective, first.start, values, budget_ms)
                      for name, values in (("best", best), ("start", start), ("default", default))},
@@ -366,8 +385,9 @@ def _setting(objective: Objective, first_start: Params, values: dict, budget_ms:
     `params` are the first scene's with the setting's values."""
     cameras = objective.evaluations(values)
     cost_ms = objective.cost_ms(values)
+    flickers = objective.flickers(values)
     return {"values": values, "params": first_start.replace(**values).to_json(),
-            "error": statistics.fmean(row["rmse_floor"] for row in cameras),
+            "error": objective.score([row["rmse_floor"] for row in cameras], flickers), "flickers": flickers,
             "cost_ms": cost_ms, "within_budget": budget_ms is None or cost_ms <= budget_ms, "cameras": cameras}
 
 
@@ -402,7 +422,9 @@ def report_markdown(data: dict) -> str:
         f"{len(data['trials'])} trials, seed {data['seed']}",
         f"Budget: {budget}; scene pass {data['scene_pass_ms']:.3f} ms",
         "Error: RMSE of the final image over the whole floor against the planar reference of a mirror in "
-        "the floor with the starting floor look, mean over the cameras.",
+        "the floor with the starting floor look, mean over the cameras"
+        + (f", plus {data['flicker_weight']:g} x the mean flicker (tools/motion.py) on a {FLICKER_FRAMES}-frame "
+           "dolly from each camera." if data["flicker_weight"] else "."),
         "Cost: the reflection's ms per frame for the setting's discrete choices, measured once in this run: "
         f"per camera the median of {COST_ROUNDS} rounds (each the median of {COST_TIMED_FRAMES} frames) "
         "that each time every setting, then the mean over the cameras."])

@@ -7,8 +7,9 @@ Writes: the whole of the given framebuffer.
 
 Modes (state.DISPLAY_MODES): the final image; the reflection alone (unpremultiplied: with a
 temporal history, the history itself); the decoded hash; where the history was rejected (red: how
-much of it the clamp cut away, full red where there was none to use); and, drawn only while one of them is on, the planar reference, the error heat map against
-it (per pixel on the GPU: tools/metrics.py's FLIP is far too slow per frame), the split screen,
+much of it the clamp cut away, full red where something shows and no history was used); and,
+drawn only while one of them is on, the planar reference, the error heat map against it (per
+pixel on the GPU: tools/metrics.py's FLIP is far too slow per frame), the split screen,
 the ceiling (the best any screen-space method could show from this frame's colour) and the
 ceiling's own error against the reference: what no screen-space method can get right. Where the
 method's error view is bright and the ceiling's is dark, the method is at fault.
