@@ -15,7 +15,7 @@ import ctypes
 
 import moderngl
 
-from .raw import gl_function
+from .raw import gl_function, no_collection
 
 NEAR_DEPTH = 1.0
 BACKGROUND_DEPTH = 0.0  # the clear value: the far plane, where nothing was drawn
@@ -38,10 +38,11 @@ def use_reversed_z(ctx: moderngl.Context) -> None:
 def float_depth_texture(ctx: moderngl.Context, size: tuple[int, int]) -> moderngl.Texture:
     """A depth texture with 32-bit float storage, sampled as plain depth values (no compare)."""
     texture = ctx.depth_texture(size)
-    texture.use(0)
-    gl_function("glTexImage2D", ctypes.c_uint, ctypes.c_int, ctypes.c_int, ctypes.c_int, ctypes.c_int,
-                ctypes.c_int, ctypes.c_uint, ctypes.c_uint, ctypes.c_void_p)(
-        GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT32F, size[0], size[1], 0, GL_DEPTH_COMPONENT, GL_FLOAT, None)
+    tex_image_2d = gl_function("glTexImage2D", ctypes.c_uint, ctypes.c_int, ctypes.c_int, ctypes.c_int, ctypes.c_int,
+                               ctypes.c_int, ctypes.c_uint, ctypes.c_uint, ctypes.c_void_p)
+    with no_collection():  # glTexImage2D re-specifies what is bound: nothing may bind in between
+        texture.use(0)
+        tex_image_2d(GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT32F, size[0], size[1], 0, GL_DEPTH_COMPONENT, GL_FLOAT, None)
     texture.compare_func = ""  # with compare on, reads are undefined
     texture.filter = (moderngl.NEAREST, moderngl.NEAREST)
     return texture

@@ -4,7 +4,9 @@ Their addresses come from whichever platform library (EGL, GLX, OSMesa) holds th
 context, so the same call works headless, in the viewer's window and on OSMesa.
 """
 
+import contextlib
 import ctypes
+import gc
 from functools import cache
 
 from ..errors import UserError
@@ -44,3 +46,18 @@ def gl_function(name: str, *argtypes):
             return _python_frame(ctypes.CFUNCTYPE(None, *argtypes)(address))
     raise UserError(f"the current OpenGL context offers no {name} (sspr-gl needs OpenGL 4.5, or "
                     f"4.3 with ARB_clip_control and ARB_clear_texture)")
+
+
+@contextlib.contextmanager
+def no_collection():
+    """No garbage collection inside: for a raw call that depends on a binding made just before it.
+    A context in gc_mode "auto" releases collected moderngl objects whenever Python collects, and
+    a release in between can change the binding (seen: a depth texture's re-specification missed
+    it, and its framebuffer came out incomplete)."""
+    enabled = gc.isenabled()
+    gc.disable()
+    try:
+        yield
+    finally:
+        if enabled:
+            gc.enable()

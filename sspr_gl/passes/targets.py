@@ -6,7 +6,7 @@ import math
 import moderngl
 
 from ..gl.depth import float_depth_texture
-from ..gl.framebuffers import framebuffer
+from ..gl.framebuffers import framebuffer, release_framebuffer
 
 
 class FrameTargets:
@@ -23,8 +23,9 @@ class FrameTargets:
         self.framebuffer = framebuffer(ctx, [self.color], self.depth)
 
     def release(self):
-        for resource in (self.framebuffer, self.color, self.depth):
-            resource.release()
+        release_framebuffer(self.framebuffer.ctx, self.framebuffer)
+        self.color.release()
+        self.depth.release()
 
 
 def reflection_texture(ctx: moderngl.Context, size: tuple[int, int]) -> moderngl.Texture:

@@ -19,7 +19,7 @@ from imgui_bundle import imgui
 from .. import resources
 from ..errors import UserError
 from ..frame import Renderer
-from ..gl.framebuffers import framebuffer
+from ..gl.framebuffers import framebuffer, release_framebuffer
 from ..gl.readback import read_rgba
 from ..output import write_outputs, write_png
 from ..passes.targets import remade
@@ -44,7 +44,7 @@ class Canvas:
         self.framebuffer = framebuffer(ctx, [self.color])
 
     def release(self):
-        self.framebuffer.release()
+        release_framebuffer(self.framebuffer.ctx, self.framebuffer)
         self.color.release()
 
 
@@ -158,10 +158,6 @@ class Viewer:
 
     def release(self):
         """Release what the viewer made for itself (the Renderer's objects stay with it)."""
-        if self.renderer.targets is not None:
-            # The canvas may be current, and the current framebuffer must never be a released
-            # one (see FrameTargets): the Renderer's outlives it.
-            self.renderer.targets.framebuffer.use()
         self.ui.release()
         if self.canvas:
             self.canvas.release()

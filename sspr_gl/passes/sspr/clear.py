@@ -15,7 +15,7 @@ TEXTURE_UPDATE and BUFFER_UPDATE barrier SSPR issues at the end of each frame.
 import ctypes
 
 from ...gl.bindings import StorageBinding
-from ...gl.raw import gl_function
+from ...gl.raw import gl_function, no_collection
 from .targets import EMPTY_HASH, SSPRTargets
 
 GL_SHADER_STORAGE_BUFFER = 0x90D2
@@ -37,11 +37,12 @@ def _clear_texture(texture, data_format: int, data_type: int, value) -> None:
 class ClearPass:
     def run(self, targets: SSPRTargets):
         if targets.layout.storage == "ssbo":
-            # glClearBufferData clears the buffer bound to the target.
-            targets.projection.bind_to_storage_buffer(StorageBinding.PROJECTION)
-            gl_function("glClearBufferData", ctypes.c_uint, ctypes.c_uint, ctypes.c_uint, ctypes.c_uint,
-                        ctypes.c_void_p)(GL_SHADER_STORAGE_BUFFER, GL_R32UI, GL_RED_INTEGER, GL_UNSIGNED_INT,
-                                         ctypes.byref(EMPTY))
+            clear_buffer_data = gl_function("glClearBufferData", ctypes.c_uint, ctypes.c_uint, ctypes.c_uint,
+                                            ctypes.c_uint, ctypes.c_void_p)
+            with no_collection():  # glClearBufferData clears the buffer bound to the target
+                targets.projection.bind_to_storage_buffer(StorageBinding.PROJECTION)
+                clear_buffer_data(GL_SHADER_STORAGE_BUFFER, GL_R32UI, GL_RED_INTEGER, GL_UNSIGNED_INT,
+                                  ctypes.byref(EMPTY))
         else:
             _clear_texture(targets.projection, GL_RED_INTEGER, GL_UNSIGNED_INT, ctypes.byref(EMPTY))
         _clear_texture(targets.reflection, GL_RGBA, GL_UNSIGNED_BYTE, None)
