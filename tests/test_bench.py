@@ -53,7 +53,8 @@ def test_quick_bench_writes_report_results_and_plots(tmp_path):
     for row in sspr_rows:
         layers = 2 if row["settings"].get("encoding") == "exact" else 1
         texels = row["rt_size"][0] * row["rt_size"][1]
-        assert [m["bytes"] for m in row["memory"]["method"]] == [texels * 4 * layers, texels * 4]
+        history = [texels * 8] * 2 if row["settings"].get("temporal_history") else []  # two half-float RGBA
+        assert [m["bytes"] for m in row["memory"]["method"]] == [texels * 4 * layers, texels * 4, *history]
         assert sum(m["bytes"] for m in row["memory"]["frame"]) == 48 * 32 * 8
     [crossover] = data["crossover"]
     assert crossover["size"] == [48, 32] and crossover["triangles"] == [triangles[0], triangles[-1]]

@@ -41,7 +41,7 @@ class SSPR:
     name = "sspr"
     bench_settings = ({"rt_scale": 1}, {"rt_scale": 2}, {"rt_scale": 4},
                       {"rt_scale": 1, "encoding": "exact"}, {"rt_scale": 2, "encoding": "exact"},
-                      {"rt_scale": 2, "projection_buffer": "ssbo"})
+                      {"rt_scale": 2, "projection_buffer": "ssbo"}, {"rt_scale": 2, "temporal_history": 0.8})
 
     def __init__(self, ctx: moderngl.Context, scene_pass):  # reads colour and depth only, not the scene
         self.ctx = ctx
