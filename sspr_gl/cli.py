@@ -202,11 +202,12 @@ def build_parser() -> Parser:
 
     bench_command = command("bench", help="speed against error, and how the cost scales",
                             description="Time every reflection method and measure its error against the "
-                                        "planar reference; writes report.md, results.json, "
-                                        "speed_vs_error.png and scaling.png. Ctrl-C stops and writes "
+                                        "planar reference, and the flicker along camera paths; writes report.md, "
+                                        "results.json, speed_vs_error.png, scaling.png and "
+                                        "flicker_vs_cost.png. Ctrl-C stops and writes "
                                         "what is done, marked partial.")
     bench_command.add_argument("--scenes", nargs="+", metavar="SCENE",
-                               help="scenes to measure (default: default hall dense; with --quick: default hall)")
+                               help="scenes to measure (default: every shipped scene; with --quick: default hall)")
     bench_command.add_argument("--sizes", nargs="+", type=size_argument, metavar="WxH",
                                help="image sizes (default: 640x360 1280x720; with --quick: 320x180)")
     bench_command.add_argument("--quick", action="store_true",
