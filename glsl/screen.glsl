@@ -19,12 +19,13 @@ ivec2 full_texel_under(ivec2 rt_texel, ivec2 rt_size, ivec2 full_size) {
 
 // The full-size texel an SSPR source samples: the one under its RT texel's centre, moved by
 // sample_offset (full-size texels, within the RT texel's block; 0 unless a temporal history
-// jitters the samples, sspr/temporal.py). Only the centre is kept on the screen: a neighbour's
-// sample past the edge is never fetched, as without an offset.
+// jitters the samples, sspr/temporal.py). Where the offset would leave the screen (a block the
+// screen's edge cuts, when the size is no multiple of the RT scale) the sample stays under the
+// centre on that axis, so every RT texel on the RT samples a texel on the screen.
 uniform ivec2 sample_offset;
 ivec2 sampled_texel(ivec2 rt_texel, ivec2 rt_size, ivec2 full_size) {
-    return full_texel_under(rt_texel, rt_size, full_size) + sample_offset;
-}
-ivec2 sampled_centre(ivec2 rt_texel, ivec2 rt_size, ivec2 full_size) {
-    return min(sampled_texel(rt_texel, rt_size, full_size), full_size - 1);
+    ivec2 under = full_texel_under(rt_texel, rt_size, full_size);
+    ivec2 moved = under + sample_offset;
+    return ivec2(moved.x >= 0 && moved.x < full_size.x ? moved.x : under.x,
+                 moved.y >= 0 && moved.y < full_size.y ? moved.y : under.y);
 }

@@ -173,7 +173,7 @@ bool mirror_footprint(ivec2 source, ivec2 rt_size, out float height, out vec2 c0
     if (any(greaterThanEqual(source, rt_size))) return false;
     ivec2 full_size = textureSize(scene_depth, 0);
     ivec2 low = sampled_texel(source - 1, rt_size, full_size);
-    ivec2 mid = sampled_centre(source, rt_size, full_size);
+    ivec2 mid = sampled_texel(source, rt_size, full_size);
     ivec2 high = sampled_texel(source + 1, rt_size, full_size);
     vec3 xs = (vec3(low.x, mid.x, high.x) + 0.5) / float(full_size.x) * 2.0 - 1.0;
     vec3 ys = (vec3(low.y, mid.y, high.y) + 0.5) / float(full_size.y) * 2.0 - 1.0;

@@ -45,7 +45,7 @@ void main() {
         bool seen = winner != EMPTY_HASH;
         if (seen) {
             ivec2 full_size = textureSize(scene_depth, 0);
-            ivec2 full_texel = sampled_centre(winner_source(winner), rt_size, full_size);
+            ivec2 full_texel = sampled_texel(winner_source(winner), rt_size, full_size);
             vec4 point = ndc_from_depth((vec2(full_texel) + 0.5) / vec2(full_size),
                                         texelFetch(scene_depth, full_texel, 0).r);
             vec4 now = mirror_clip_from_ndc * point;

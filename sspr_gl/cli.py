@@ -9,7 +9,7 @@
     sspr hardcases --out DIR [--gl-backend egl|osmesa]
     sspr tune [SCENE ...] --out DIR [--size WxH] [--cameras N | --camera-file FILE]
               [--budget-ms MS | --budget-fraction F] [--trials N] [--params a,b,...] [--seed N]
-              [--set name=value]... [--gl-backend egl|osmesa]
+              [--flicker-weight W] [--set name=value]... [--gl-backend egl|osmesa]
     sspr params
 
 Bad input of any kind (flags, scene files, parameters, a missing GL driver) ends with one line

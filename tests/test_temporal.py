@@ -8,11 +8,12 @@ import numpy as np
 import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
-from support import BOX_SCENE
+from support import BOX_SCENE, record_gpu_objects
 
 from sspr_gl.frame import Renderer
 from sspr_gl.gl.memory import held_memory
 from sspr_gl.params import SPECS
+from sspr_gl.passes.sspr.resolve import CENTRES, ResolvePass
 from sspr_gl.passes.sspr.temporal import CUT_DEGREES, sample_offset
 from sspr_gl.scene.loader import load_scene_text
 from sspr_gl.tools import motion
@@ -107,13 +108,47 @@ def test_jitter_walks_every_texel_of_the_block_and_starts_at_the_centre():
         assert sorted(offsets) == [(x, y) for x in range(-half, rt_scale - half) for y in range(-half, rt_scale - half)]
 
 
-def test_flicker_is_zero_for_a_still_path_and_grows_with_a_shimmer(renderer):
-    still = motion.measure(renderer, SIZE, renderer.scene.params, "dolly", 1)
-    assert still["flicker"] == 0.0
+def test_a_jittered_history_reads_one_texel_a_frame_the_centre_among_them(renderer, monkeypatch):
+    seen = []
+    resolve = ResolvePass.run
+
+    def recording(self, frame, targets, params, view, sampling=CENTRES):
+        seen.append(sampling)
+        resolve(self, frame, targets, params, view, sampling)
+    monkeypatch.setattr(ResolvePass, "run", recording)
+    for _ in range(5):
+        renderer.render(SIZE, with_history(renderer, rt_scale=2, temporal_jitter="on"))
+    assert seen[0] == CENTRES  # the first frame is a frame without a history
+    assert all(sampling.jittered for sampling in seen[1:])  # the block's centre read alone too, not averaged
+    assert sorted(sampling.offset for sampling in seen[1:]) == [(-1, -1), (-1, 0), (0, -1), (0, 0)]
+
+
+def test_flicker_is_zero_for_the_truth_itself_and_grows_with_a_shimmer(renderer):
+    # The reference against itself along a moving path: what moves with the camera cancels.
+    truth = motion.measure(renderer, SIZE, renderer.scene.params.replace(method="planar"), "pan", 4)
+    assert truth["flicker"] == 0.0 and max(truth["rmse_per_frame"]) == 0.0
     moving = motion.measure(renderer, SIZE, renderer.scene.params.replace(rt_scale=4), "pan", 6)
     assert moving["flicker"] > 0.0 and len(moving["rmse_per_frame"]) == 6
-    cut = motion.measure(renderer, SIZE, with_history(renderer), "cut", 6)
-    assert "rmse_after_cut" in cut
+
+
+def test_a_path_with_a_cut_drops_the_history_at_the_cut(renderer):
+    frames = 8
+    cut = motion.cut_frames("cut", frames).pop()
+    with_it = motion.measure(renderer, SIZE, with_history(renderer, rt_scale=4), "cut", frames)["rmse_per_frame"]
+    without = motion.measure(renderer, SIZE, renderer.scene.params.replace(rt_scale=4), "cut", frames)["rmse_per_frame"]
+    assert with_it[cut - 1] != without[cut - 1]  # the history was in use before the cut ...
+    assert with_it[cut] == without[cut]          # ... and the cut's frame is a first frame
+
+
+def test_frames_with_a_history_make_no_gpu_objects(renderer, ctx, monkeypatch):
+    params = with_history(renderer, rt_scale=2, temporal_jitter="on")
+    for camera in motion.dolly(renderer.scene.camera, 2):
+        renderer.draw(SIZE, params, camera)  # the targets and every shader variant made
+    made = []
+    record_gpu_objects(ctx, monkeypatch, lambda name, _: made.append(name))
+    for camera in motion.dolly(renderer.scene.camera, 6)[2:]:
+        renderer.draw(SIZE, params, camera)
+    assert made == []
 
 
 @settings(max_examples=15, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
@@ -123,5 +158,7 @@ def test_flicker_is_zero_for_a_still_path_and_grows_with_a_shimmer(renderer):
 def test_no_valid_history_setting_gives_nan(renderer, weight, rt_scale, jitter, encoding, frames):
     params = with_history(renderer, weight, rt_scale=rt_scale, temporal_jitter=jitter, encoding=encoding)
     for camera in motion.dolly(renderer.scene.camera, frames):
-        frame = renderer.render((48, 32), params, camera)
-        assert np.isfinite(frame.reflection).all() and np.isfinite(frame.final).all()
+        # A size that is no multiple of the RT scale: the blocks at the edge are cut.
+        frame = renderer.render((49, 31), params, camera)
+        # From the second frame on, with a weight, the reflection is the half-float history.
+        assert np.isfinite(frame.reflection).all()

@@ -243,7 +243,12 @@ def test_the_rejection_view_shows_where_a_moved_history_was_cut(viewer):
     assert still[..., 0].mean() < 0.2 * first[..., 0].mean()  # a still camera keeps it
     viewer.state.set_mode("final")
     draw(viewer)
-    assert not hasattr(viewer.renderer.method("sspr").targets, "rejection")
+    targets = viewer.renderer.method("sspr").targets
+    assert targets.rejection is None
+    viewer.state.set_mode("rejection")  # showing it again keeps the history that ran meanwhile
+    again = scene_part(draw(viewer))
+    assert viewer.renderer.method("sspr").targets is targets
+    assert again[..., 0].mean() < 0.2 * first[..., 0].mean()
 
 
 def test_views_the_method_lacks_fall_back_to_the_final_image(viewer):

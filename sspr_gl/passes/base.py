@@ -35,4 +35,8 @@ class ReflectionMethod(Protocol):
         """Its own arrays of the last frame, for buffers.npz."""
 
     def release_targets(self) -> None:
-        """Free its GPU memory until it runs again (its shaders stay)."""
+        """Free its GPU memory until it runs again (its shaders stay), and forget its history."""
+
+    def reset_history(self) -> None:
+        """Forget what earlier frames left it (a temporal history), so that its next frame is as
+        a first frame would be."""

@@ -44,5 +44,8 @@ class PlanarReflection:
             self.targets.release()
             self.targets = None
 
+    def reset_history(self):
+        pass  # each frame stands alone
+
     def dump(self) -> dict[str, np.ndarray]:
         return {"mirror_depth": read_depth(self.targets.depth)}

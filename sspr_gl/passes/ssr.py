@@ -57,5 +57,8 @@ class ScreenSpaceRayMarch:
             self.reflection.release()
             self.reflection = None
 
+    def reset_history(self):
+        pass  # each frame stands alone
+
     def dump(self) -> dict[str, np.ndarray]:
         return {}

@@ -28,10 +28,10 @@ class FrameTargets:
         self.depth.release()
 
 
-def reflection_texture(ctx: moderngl.Context, size: tuple[int, int]) -> moderngl.Texture:
-    """An RGBA8 reflection (premultiplied), filtered bilinearly and clamped at the screen edge
-    when the floor pass looks it up."""
-    texture = ctx.texture(size, 4)
+def reflection_texture(ctx: moderngl.Context, size: tuple[int, int], dtype: str = "f1") -> moderngl.Texture:
+    """A reflection (premultiplied RGBA; RGBA8 unless `dtype` says otherwise), filtered bilinearly
+    and clamped at the screen edge when the floor pass looks it up."""
+    texture = ctx.texture(size, 4, dtype=dtype)
     texture.filter = (moderngl.LINEAR, moderngl.LINEAR)
     texture.repeat_x = texture.repeat_y = False
     return texture

@@ -82,3 +82,11 @@ class Camera:
             [0.0, 0.0, near / (far - near), near * far / (far - near)],
             [0.0, 0.0, -1.0, 0.0],
         ])
+
+
+def yawed(vector, degrees: float) -> np.ndarray:
+    """`vector` turned about the world's vertical (y) by `degrees`: how the tools move cameras
+    around a scene."""
+    angle = np.radians(degrees)
+    x, y, z = vector
+    return np.array([x * np.cos(angle) + z * np.sin(angle), y, -x * np.sin(angle) + z * np.cos(angle)])

@@ -51,7 +51,7 @@ def setting(method: str, **settings) -> dict:
 
 
 # The motion section's settings: SSPR at each RT scale without and with a history (and jitter),
-# and SSR's best setting of the speed table.
+# and one SSR setting to compare with (the one the issue that asked for the section measured).
 MOTION_CONFIGS = [setting("sspr", rt_scale=1), setting("sspr", rt_scale=2), setting("sspr", rt_scale=4),
                   setting("sspr", rt_scale=1, temporal_history=0.8), setting("sspr", rt_scale=2, temporal_history=0.8),
                   setting("sspr", rt_scale=4, temporal_history=0.8),
@@ -398,8 +398,8 @@ def _baseline_section(data: dict) -> list[str]:
     lines = ["## Against the bandwidth baseline", "",
              "The baseline pass reads the depth under each RT texel once and writes one uint per texel, at "
              "the same RT size, after each timed SSPR frame; the SSPR's time is all its passes (clear, "
-             "project, pick for the exact encoding, resolve). The target at RT scale 1: at most 3 times the "
-             "baseline.", ""]
+             "project, pick for the exact encoding, resolve, temporal with a history). The target at RT "
+             "scale 1: at most 3 times the baseline.", ""]
     rows = [[row["scene"], _size(row["size"]), row["label"], _size(row["rt_size"]),
              table_number(row["reflection_ms"], 2), table_number(row["beside_ms"][BASELINE], 2),
              table_number(row["reflection_ms"] / row["beside_ms"][BASELINE], 2)]

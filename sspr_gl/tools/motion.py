@@ -19,7 +19,6 @@ distance), an orbit about the target's vertical, a pan (the camera turning in pl
 from __future__ import annotations
 
 import dataclasses
-import math
 from collections.abc import Callable
 
 import numpy as np
@@ -27,6 +26,7 @@ import numpy as np
 from ..frame import Renderer
 from ..params import Params
 from ..scene import Camera
+from ..scene.camera import yawed
 from . import metrics
 
 DOLLY_STEP = 0.002        # of the distance to the target, per frame
@@ -40,12 +40,6 @@ def _right(camera: Camera) -> np.ndarray:
     return right / np.linalg.norm(right)
 
 
-def _yawed(vector, degrees: float) -> np.ndarray:
-    angle = math.radians(degrees)
-    x, y, z = vector
-    return np.array([x * math.cos(angle) + z * math.sin(angle), y, -x * math.sin(angle) + z * math.cos(angle)])
-
-
 def dolly(camera: Camera, frames: int) -> list[Camera]:
     step = _right(camera) * DOLLY_STEP * float(np.linalg.norm(np.subtract(camera.target, camera.position)))
     return [dataclasses.replace(camera, position=tuple(np.add(camera.position, step * t)),
@@ -55,14 +49,14 @@ def dolly(camera: Camera, frames: int) -> list[Camera]:
 def orbit(camera: Camera, frames: int, degrees: float = ORBIT_DEGREES, start: float = 0.0) -> list[Camera]:
     target = np.asarray(camera.target, float)
     offset = np.subtract(camera.position, target)
-    return [dataclasses.replace(camera, position=tuple(target + _yawed(offset, start + degrees * t)))
+    return [dataclasses.replace(camera, position=tuple(target + yawed(offset, start + degrees * t)))
             for t in range(frames)]
 
 
 def pan(camera: Camera, frames: int) -> list[Camera]:
     position = np.asarray(camera.position, float)
     look = np.subtract(camera.target, position)
-    return [dataclasses.replace(camera, target=tuple(position + _yawed(look, PAN_DEGREES * t))) for t in range(frames)]
+    return [dataclasses.replace(camera, target=tuple(position + yawed(look, PAN_DEGREES * t))) for t in range(frames)]
 
 
 def cut(camera: Camera, frames: int) -> list[Camera]:
@@ -80,13 +74,13 @@ def cut_frames(path: str, frames: int) -> set[int]:
 
 
 def measure(renderer: Renderer, size: tuple[int, int], params: Params, path: str, frames: int,
-            camera: Camera | None = None) -> dict:
-    """A method's flicker and error along one path from `camera` (the scene's by default). The
-    method's own state (a history) starts fresh."""
+            camera: Camera | None = None, truth_params: Params | None = None) -> dict:
+    """A method's flicker and error along one path from `camera` (the scene's by default),
+    against the planar reference drawn with `truth_params` (by default `params` with the planar
+    method). The method's own state (a history) starts fresh."""
     cameras = PATHS[path](camera or renderer.scene.camera, frames)
-    method = renderer.method(params.method)
-    method.release_targets()  # a history from an earlier path must not leak into this one
-    truth_params = params.replace(method="planar")
+    renderer.method(params.method).reset_history()  # a history from an earlier path must not leak into this one
+    truth_params = truth_params or params.replace(method="planar")
     floor = renderer.scene.floor
     errors, rmse, changes = [], [], []
     for index, view_camera in enumerate(cameras):
@@ -94,7 +88,7 @@ def measure(renderer: Renderer, size: tuple[int, int], params: Params, path: str
         reference = renderer.render(size, truth_params, view_camera, dump=True)
         mask = metrics.floor_mask(reference.buffers["depth"], reference.view.clip_from_world, floor)
         error = frame.final[..., :3].astype(np.float64) - reference.final[..., :3]
-        rmse.append(math.sqrt(float(np.mean(error[mask] ** 2))) if mask.any() else 0.0)
+        rmse.append(metrics.rmse_psnr(frame.final, reference.final, mask)[0] or 0.0)
         if errors and index not in cut_frames(path, frames):
             previous_error, previous_mask = errors[-1]
             both = mask & previous_mask

@@ -67,6 +67,7 @@ from ..gl.context import renderer_info
 from ..params import SPECS, Params, Spec
 from ..preset import preset_toml
 from ..scene import Camera, Scene, scene_name
+from ..scene.camera import yawed
 from ..scene.loader import Table, read_camera, read_toml
 from ..timing import time_frames, timer_for
 from . import metrics, motion, report
@@ -136,9 +137,7 @@ def sample_cameras(camera: Camera, floor_height: float, count: int, seed: int) -
     offset = np.asarray(camera.position, float) - target
     cameras = [camera]
     for _ in range(count - 1):
-        yaw = math.radians(rng.uniform(-ORBIT_DEGREES, ORBIT_DEGREES))
-        x = offset[0] * math.cos(yaw) + offset[2] * math.sin(yaw)
-        z = -offset[0] * math.sin(yaw) + offset[2] * math.cos(yaw)
+        x, _, z = yawed(offset, rng.uniform(-ORBIT_DEGREES, ORBIT_DEGREES))
         height = floor_height + (camera.position[1] - floor_height) * rng.uniform(*HEIGHT_FACTORS)
         position = (target[0] + x, height, target[2] + z)
         distance = float(np.linalg.norm(target - position))
@@ -163,6 +162,12 @@ def read_camera_file(path: Path, scene: Scene) -> list[Camera]:
             raise UserError(f"{where}: expected a table")
         cameras.append(read_camera(Table({**base, **entry}, where)))
     return cameras
+
+
+def truth_params(start: Params) -> Params:
+    """The truth's parameters for a camera (the module's docstring): an ideal mirror in the floor
+    as drawn, with the starting parameters' floor look. The flicker's reference is the same."""
+    return start.replace(method="planar", follow_target=None, follow_offset=0.0)
 
 
 @dataclass(frozen=True)
@@ -205,9 +210,8 @@ class Objective:
         self.views = []
         for tuned in scenes:
             renderer = Renderer(ctx, tuned.scene)
-            truth_params = tuned.start.replace(method="planar", follow_target=None, follow_offset=0.0)
             for index, camera in enumerate(tuned.cameras):
-                truth = metrics.Truth.of(renderer, size, truth_params, camera)
+                truth = metrics.Truth.of(renderer, size, truth_params(tuned.start), camera)
                 if not truth.floor.any():
                     raise UserError(f"{scene_name(tuned.scene.path)}: camera {index} (position {camera.position}) "
                                     "sees no floor")
@@ -258,9 +262,11 @@ class Objective:
         return {**values, **dict(zip((spec.name for spec in self.choice_specs), choices, strict=True))}
 
     def errors(self, values: dict) -> list[float]:
-        """RMSE of the final image against the truth over the floor, per camera."""
+        """RMSE of the final image against the truth over the floor, per camera, each a first
+        frame (no history from the camera before: a history counts through the flicker)."""
         errors = []
         for view in self.views:
+            view.renderer.method(view.start.method).reset_history()
             frame = view.renderer.render(self.size, view.start.replace(**values), view.camera)
             error, _ = metrics.rmse_psnr(frame.final, view.truth.reference.final, view.truth.floor)
             errors.append(error)
@@ -271,7 +277,7 @@ class Objective:
         if not self.flicker_weight:
             return []
         return [motion.measure(view.renderer, self.size, view.start.replace(**values), "dolly", FLICKER_FRAMES,
-                               view.camera)["flicker"] for view in self.views]
+                               view.camera, truth_params(view.start))["flicker"] for view in self.views]
 
     def score(self, errors: list[float], flickers: list[float]) -> float:
         """The objective: the mean error, plus the weighted mean flicker."""

@@ -34,7 +34,8 @@ ERROR_FULL_SCALE = 0.25  # RGB distance (0 .. 1) at the top of the heat map's ra
 CEILING_FILTER = "nearest"  # the metrics report the better of the two; nearest is, nearly always
 
 
-def released(texture: moderngl.Texture | None) -> None:
+def release_held(texture: moderngl.Texture | None) -> None:
+    """Release `texture` if there is one; the caller then holds None."""
     if texture is not None:
         texture.release()
 
@@ -68,7 +69,8 @@ class Display:
             self.reference = remade(self.reference, size, lambda size: self.ctx.texture(size, 4))
             self.ctx.copy_framebuffer(self.reference, renderer.targets.framebuffer)
         else:
-            self.reference = released(self.reference)
+            release_held(self.reference)
+            self.reference = None
         if mode in NEEDS_CEILING:
             renderer.draw(size, state.params, state.camera, timer=NoTimer(), method=self._ceiling_of(renderer))
             self.ceiling = remade(self.ceiling, size, lambda size: self.ctx.texture(size, 4))
@@ -109,7 +111,8 @@ class Display:
         """Out of the ceiling views the ceiling holds no memory (its shaders stay, as a method's do)."""
         if self.ceiling_method is not None:
             self.ceiling_method.release_targets()
-        self.ceiling = released(self.ceiling)
+        release_held(self.ceiling)
+        self.ceiling = None
 
     def _draw_hash(self, targets: SSPRTargets, size: tuple[int, int]):
         layout = targets.layout

@@ -16,7 +16,9 @@ Resolve, the floor pass samples the reflection (TEXTURE_FETCH), and a dump's rea
 next frame's clears must see this frame's shader writes (TEXTURE_UPDATE, BUFFER_UPDATE). The
 temporal pass samples Resolve's image writes (TEXTURE_FETCH, the same barrier) and loads the
 projection buffer, which nothing has written since the barrier before Resolve; the floor pass and
-the next frame's temporal pass sample its image writes (TEXTURE_FETCH again). The
+the next frame's temporal pass sample its image writes (TEXTURE_FETCH again), and before it
+writes, the texture it writes must be done with as the last frame's history (SHADER_IMAGE_ACCESS,
+which also orders earlier reads before later image stores). The
 scene pass draws colour and depth through a framebuffer before Project and Resolve sample them;
 GL orders framebuffer writes before later texture fetches, so that needs no barrier.
 """
@@ -58,20 +60,21 @@ class SSPR:
         size = rt_size(frame.size, params.rt_scale, params.encoding)
         keeps_history = params.temporal_history > 0.0
         layout = Layout(size, params.encoding, params.projection_buffer, full_size=size == frame.size,
-                        history=keeps_history, rejection=keeps_history and self.record_rejection)
+                        history=keeps_history)
         targets = remade(self.targets, layout, lambda layout: SSPRTargets(self.ctx, layout),
                          made_for=lambda targets: targets.layout)
         if targets is not self.targets:
             self.history.reset()
         self.targets = targets
-        offset = self.history.next_offset(view, params)  # drops the history where it is not usable
+        targets.keep_rejection(keeps_history and self.record_rejection)
+        sampling = self.history.start_frame(view, params)
         between_passes = moderngl.SHADER_IMAGE_ACCESS_BARRIER_BIT | (
             moderngl.SHADER_STORAGE_BARRIER_BIT if layout.storage == "ssbo" else 0)
 
         with timer.measure("sspr_clear"):
             self.clear.run(self.targets)
         if view.sees_mirror:
-            uniforms = mirror_uniforms(view, params, layout.size, offset)
+            uniforms = mirror_uniforms(view, params, layout.size, sampling.offset)
             with timer.measure("sspr_project"):
                 self.project.run(frame, self.targets, uniforms)
             if layout.encoding == "exact":
@@ -80,21 +83,23 @@ class SSPR:
                     self.pick.run(frame, self.targets, uniforms)
             self.ctx.memory_barrier(between_passes)
         with timer.measure("sspr_resolve"):
-            self.resolve.run(frame, self.targets, params, view, offset)
+            self.resolve.run(frame, self.targets, params, view, sampling)
         self.ctx.memory_barrier(moderngl.TEXTURE_FETCH_BARRIER_BIT | moderngl.TEXTURE_UPDATE_BARRIER_BIT
                                 | moderngl.BUFFER_UPDATE_BARRIER_BIT)
         if not keeps_history:
             return self.targets.reflection
+        # The temporal pass's image stores overwrite the texture the last frame's passes sampled.
+        self.ctx.memory_barrier(moderngl.SHADER_IMAGE_ACCESS_BARRIER_BIT)
         previous = self.history.view
         with timer.measure("sspr_temporal"):
-            self.temporal.run(frame, self.targets, view, params, previous, offset)
+            self.temporal.run(frame, self.targets, view, params, previous, sampling)
         self.ctx.memory_barrier(moderngl.TEXTURE_FETCH_BARRIER_BIT | moderngl.TEXTURE_UPDATE_BARRIER_BIT)
         self.history.remember(view, params)
         # Without a history the blend is Resolve's reflection itself: show that, bit for bit.
         return self.targets.history if previous is not None else self.targets.reflection
 
     def reset_history(self) -> None:
-        self.history.reset()
+        self.history.reset()  # its textures stay: the next frame only seeds them
 
     def release_targets(self):
         if self.targets is not None:

@@ -7,6 +7,8 @@ Writes: targets.reflection, premultiplied RGBA: the winning source's colour time
         (0, 0, 0, 0).
 """
 
+import dataclasses
+
 import moderngl
 
 from ...gl.bindings import ImageUnit, TextureUnit
@@ -23,6 +25,18 @@ from .targets import SSPRTargets
 HOLE_MARCH = 2
 
 
+@dataclasses.dataclass(frozen=True)
+class Sampling:
+    """Where a frame's sources sample the full-size depth and colour: at `offset` from the texel
+    under their RT texel's centre, and whether the frame is jittered (Resolve then reads that one
+    texel, where a frame without jitter averages the block bilinearly)."""
+    offset: tuple[int, int] = (0, 0)
+    jittered: bool = False
+
+
+CENTRES = Sampling()  # a frame without jitter: every frame without a history
+
+
 def winner_uniforms(view: FrameView) -> dict:
     """What glsl/sspr_winner.glsl reads: Resolve and the temporal pass find a texel's source alike."""
     return {"down_clip": tuple(view.clip_from_world @ (0.0, -1.0, 0.0, 0.0)), "hole_march": HOLE_MARCH}
@@ -33,11 +47,11 @@ class ResolvePass:
         self.shaders = ShaderVariants(ctx, "sspr_resolve.comp")
 
     def run(self, frame: FrameTargets, targets: SSPRTargets, params: Params, view: FrameView,
-            sample_offset: tuple[int, int] = (0, 0)):
+            sampling: Sampling = CENTRES):
         shader = self.shaders(targets.layout.defines())
         set_uniforms(shader, {"rt_size": targets.size, "fade_vertical": params.fade_vertical,
-                              "fade_horizontal": params.fade_horizontal, "sample_offset": sample_offset,
-                              **winner_uniforms(view)})
+                              "fade_horizontal": params.fade_horizontal, "sample_offset": sampling.offset,
+                              "samples_jittered": sampling.jittered, **winner_uniforms(view)})
         frame.color.use(TextureUnit.SCENE_COLOR)
         targets.bind_projection()
         targets.reflection.bind_to_image(ImageUnit.OUTPUT, read=False, write=True)

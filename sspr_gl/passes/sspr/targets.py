@@ -22,13 +22,12 @@ MAX_RT_SIDE = {"seed": 4096, "exact": 65536}
 class Layout:
     """What the SSPR's targets are for a frame: RT size (w, h), encoding and storage of the
     projection buffer, whether the RT is the full size (its sources are then neighbouring
-    full-size texels), and whether a temporal history is kept (and its rejection recorded)."""
+    full-size texels), and whether a temporal history is kept."""
     size: tuple[int, int]
     encoding: str  # params.ENCODINGS
     storage: str   # params.PROJECTION_BUFFERS
     full_size: bool = False
     history: bool = False
-    rejection: bool = False
 
     @property
     def layers(self) -> int:
@@ -84,10 +83,9 @@ class SSPRTargets:
         if layout.history:
             # Half floats: a blend of weight w stalls at 0.5 / (1 - w) steps of its storage, which
             # in 8 bits would be ten levels at w = 0.95.
-            self.history = history_texture(ctx, layout.size)   # the last frame's blend
-            self.blended = history_texture(ctx, layout.size)   # this frame's; the two swap each frame
-        if layout.rejection:
-            self.rejection = ctx.texture(layout.size, 1)       # r8, for the viewer's view of it
+            self.history = reflection_texture(ctx, layout.size, "f2")  # the last frame's blend
+            self.blended = reflection_texture(ctx, layout.size, "f2")  # this frame's; the two swap each frame
+        self.rejection: moderngl.Texture | None = None  # keep_rejection()
 
     @property
     def size(self) -> tuple[int, int]:
@@ -105,20 +103,22 @@ class SSPRTargets:
         width, height = self.layout.size
         return np.frombuffer(self.projection.read(), np.uint32).reshape(self.layout.layers, height, width).copy()
 
+    def keep_rejection(self, wanted: bool) -> None:
+        """Make or release the r8 texture of where the history was rejected, which the viewer's
+        view of it reads. It is not part of the layout: showing it keeps the history."""
+        if wanted and self.rejection is None:
+            self.rejection = self.reflection.ctx.texture(self.layout.size, 1)
+        elif not wanted and self.rejection is not None:
+            self.rejection.release()
+            self.rejection = None
+
     def swap_history(self):
         self.history, self.blended = self.blended, self.history
 
     def release(self):
         for name in ("projection", "reflection", "history", "blended", "rejection"):
-            if hasattr(self, name):
+            if getattr(self, name, None) is not None:
                 getattr(self, name).release()
-
-
-def history_texture(ctx: moderngl.Context, size: tuple[int, int]) -> moderngl.Texture:
-    texture = ctx.texture(size, 4, dtype="f2")
-    texture.filter = (moderngl.LINEAR, moderngl.LINEAR)
-    texture.repeat_x = texture.repeat_y = False
-    return texture
 
 
 def _check_fits(ctx: moderngl.Context, layout: Layout) -> None:

@@ -4,8 +4,8 @@ Reads: Resolve's reflection of this frame; the projection buffer's winners (each
        as Resolve found it) and the full-size scene depth (where that source is); targets.history,
        the last frame's blend.
 Writes: targets.blended (half-float RGBA): this frame's reflection blended with the last one's,
-        reprojected through the mirror and clamped to this frame's neighbourhood; with
-        Layout.rejection, targets.rejection (how much of the history the clamp cut away). Then the
+        reprojected through the mirror and clamped to this frame's neighbourhood; where the
+        viewer shows it, targets.rejection (how much of the history the clamp cut away). Then the
         two swap, so the blend is the next frame's history.
 
 The history is kept only while it belongs to the frame: a cut (the camera turned or moved more
@@ -14,7 +14,7 @@ reflection depends on drop it (`History.usable`). A frame without usable history
 a single `sspr render`) shows Resolve's reflection, bit for bit, and only seeds the history.
 
 With temporal_jitter at RT scales above 1 each frame of a history samples its sources at another
-full-size texel of their RT texel's block (sample_offset: Project, Pick and Resolve read it), so
+full-size texel of their RT texel's block (`Sampling`: Project, Pick and Resolve read it), so
 that the history averages the whole block where one frame sees one texel of it.
 """
 
@@ -35,7 +35,7 @@ from ...view import FrameView
 from ..compute import ShaderVariants, dispatch
 from ..floor import FLOOR_PARAMS
 from ..targets import FrameTargets
-from .resolve import winner_uniforms
+from .resolve import CENTRES, Sampling, winner_uniforms
 from .targets import SSPRTargets
 
 # A frame whose camera turned or moved more than this since the last is a cut: a 60 Hz pan at
@@ -97,11 +97,14 @@ class History:
         return (self.view is not None and self.key == history_key(params) and self.view.size == view.size
                 and not is_cut(self.view, view))
 
-    def next_offset(self, view: FrameView, params: Params) -> tuple[int, int]:
-        """This frame's sample offset: a reset (the history not usable) starts the sequence over."""
+    def start_frame(self, view: FrameView, params: Params) -> Sampling:
+        """Begin a frame: drop the history where it is not usable for it (which starts the jitter
+        over), and say where the frame samples."""
         if not (params.temporal_history > 0.0 and self.usable(view, params)):
             self.reset()
-        return sample_offset(self.frames, params.rt_scale) if params.temporal_jitter == "on" else (0, 0)
+        if params.temporal_jitter == "off" or params.rt_scale == 1 or self.frames == 0:
+            return CENTRES
+        return Sampling(sample_offset(self.frames, params.rt_scale), jittered=True)
 
     def remember(self, view: FrameView, params: Params) -> None:
         self.view, self.key, self.frames = view, history_key(params), self.frames + 1
@@ -118,13 +121,13 @@ class TemporalPass:
         self.shaders = ShaderVariants(ctx, self.shader_file)
 
     def run(self, frame: FrameTargets, targets: SSPRTargets, view: FrameView, params: Params,
-            previous: FrameView | None, offset: tuple[int, int]) -> None:
+            previous: FrameView | None, sampling: Sampling) -> None:
         """Blend into targets.blended and swap it with targets.history. With no previous view the
         blend is this frame's reflection alone."""
         layout = targets.layout
-        shader = self.shaders({**layout.projection_defines(), "RECORD_REJECTION": int(layout.rejection)})
+        shader = self.shaders({**layout.projection_defines(), "RECORD_REJECTION": int(targets.rejection is not None)})
         set_uniforms(shader, {
-            "rt_size": targets.size, **winner_uniforms(view), "sample_offset": offset,
+            "rt_size": targets.size, **winner_uniforms(view), "sample_offset": sampling.offset,
             "mirror_clip_from_ndc": upload_matrix(view.mirror_clip_from_ndc),
             "history_clip_from_ndc": upload_matrix(view.history_clip_from_ndc(previous or view)),
             "history_weight": params.temporal_history if previous is not None else 0.0,
@@ -135,7 +138,7 @@ class TemporalPass:
         frame.depth.use(TextureUnit.SCENE_DEPTH)
         targets.bind_projection()
         targets.blended.bind_to_image(ImageUnit.OUTPUT, read=False, write=True)
-        if layout.rejection:
+        if targets.rejection is not None:
             targets.rejection.bind_to_image(ImageUnit.OUTPUT_EXTRA, read=False, write=True)
         dispatch(shader, targets.size)
         targets.swap_history()
