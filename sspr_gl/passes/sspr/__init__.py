@@ -84,12 +84,13 @@ class SSPR:
             self.ctx.memory_barrier(between_passes)
         with timer.measure("sspr_resolve"):
             self.resolve.run(frame, self.targets, params, view, sampling)
+        # With a history, the temporal pass's image stores also overwrite the texture the last
+        # frame's passes sampled.
         self.ctx.memory_barrier(moderngl.TEXTURE_FETCH_BARRIER_BIT | moderngl.TEXTURE_UPDATE_BARRIER_BIT
-                                | moderngl.BUFFER_UPDATE_BARRIER_BIT)
+                                | moderngl.BUFFER_UPDATE_BARRIER_BIT
+                                | (moderngl.SHADER_IMAGE_ACCESS_BARRIER_BIT if keeps_history else 0))
         if not keeps_history:
             return self.targets.reflection
-        # The temporal pass's image stores overwrite the texture the last frame's passes sampled.
-        self.ctx.memory_barrier(moderngl.SHADER_IMAGE_ACCESS_BARRIER_BIT)
         previous = self.history.view
         with timer.measure("sspr_temporal"):
             self.temporal.run(frame, self.targets, view, params, previous, sampling)
