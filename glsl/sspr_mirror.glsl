@@ -19,6 +19,19 @@
 // the covering source is then reading the main image where the exact inverse mapping lands, to the
 // texel: what the metrics' ceiling does.
 //
+// How far an extrapolated side reaches. Toward a nearer surface (the one that hides this one), a
+// whole step: the hidden surface goes on behind it, and where both cover a texel the lower wins,
+// as everywhere. Toward a farther surface that reflects too (a column before a
+// wall), the silhouette: the true edge lies anywhere between this sample and the next, but where
+// the edge runs on past many samples (a column's side), the steps of its staircase say where, as
+// in morphological antialiasing (Reshetov 2009): a straight edge passes through the middle of each
+// step, and half way between its samples in the middle of a run without one. A mirror that
+// magnifies the surface turns a quarter texel of error there into a streak of wrong texels, so
+// Project follows the edge up to `silhouette_search` samples each way (compiled out at 0: half way
+// everywhere).
+// Toward the background or the floor itself, half way: nothing behind would fill a texel the
+// edge gave up, and an empty texel costs more than a misplaced one.
+//
 // The code keeps the 3x3 neighbourhood in named variables, not arrays: a compiler may put an
 // array that loops index in memory, which costs a software rasterizer more than all the math.
 #include "screen.glsl"
@@ -43,6 +56,10 @@ uniform float max_depth_step;
 const float MAX_IMAGE_STEP = 12.0;
 // The most target texels a source's quadrilateral may span on each axis.
 const int MAX_COVER = 16;
+// How far a side the surface does not continue past reaches, in steps from the source's image
+// (see the header).
+const float HALF_WAY = 0.5;
+const float BEHIND_REACH = 1.0;
 
 // Where a point whose mirror image has clip coordinates `clip` and that stands `height` above the
 // plane lands, in target texels (texel i's centre at i + 0.5), LR stretch included.
@@ -164,6 +181,87 @@ bool covers(vec2 c0, vec2 c1, vec2 c2, vec2 c3, vec2 point) {
     return !(left_of(c0, c1, point) || left_of(c1, c2, point) || left_of(c2, c3, point) || left_of(c3, c0, point));
 }
 
+#if SILHOUETTE_SEARCH
+uniform int silhouette_search;
+// The depth an RT texel's source samples; the background's off the RT.
+float source_depth(ivec2 texel, ivec2 rt_size, ivec2 full_size) {
+    if (any(lessThan(texel, ivec2(0))) || any(greaterThanEqual(texel, rt_size))) return 0.0;
+#if RT_IS_FULL_SIZE
+    return texelFetch(scene_depth, texel, 0).r;
+#else
+    return texelFetch(scene_depth, sampled_texel(texel, rt_size, full_size), 0).r;
+#endif
+}
+
+// `continuous` by depth alone: what following an edge can afford.
+bool same_surface(float a, float b) {
+    return !is_background(a) && !is_background(b) && abs(a - b) <= max_depth_step * max(a, b);
+}
+
+// One step of following a silhouette along its run: true where the run ends at `at`, with the
+// reach there in steps across (0 where the surface steps back a texel, the edge crossing the last
+// sample's column; 1 where it steps out a texel; -1 where it ends, a corner). `previous` is the
+// depth of the run's last sample.
+bool silhouette_ends(ivec2 at, ivec2 across, ivec2 rt_size, ivec2 full_size, inout float previous, out float reach) {
+    reach = -1.0;
+    float here = source_depth(at, rt_size, full_size);
+    if (!same_surface(here, previous)) {
+        reach = same_surface(source_depth(at - across, rt_size, full_size), previous) ? 0.0 : -1.0;
+        return true;
+    }
+    if (same_surface(source_depth(at + across, rt_size, full_size), here)) {
+        reach = 1.0;
+        return true;
+    }
+    previous = here;
+    return false;
+}
+
+// The reach across (toward `across`, where another surface lies behind) at the source texel's two
+// corners along (-0.5 and +0.5 texels along): the silhouette is followed both ways in one loop
+// (one loop, not two: a software rasterizer pays for every loop at every source) while it keeps
+// between the same two columns of samples; the edge is the line from the run's middle (half way)
+// to the middle of the step at either end of it, half way toward an end without a step.
+vec2 silhouette_reach(ivec2 source, ivec2 across, ivec2 along, float depth, ivec2 rt_size, ivec2 full_size) {
+    float back = -1.0, ahead = -1.0;
+    float back_end = float(silhouette_search) + 0.5, ahead_end = back_end;
+    float back_depth = depth, ahead_depth = depth;
+    bool back_open = true, ahead_open = true;
+    for (int k = 1; k <= silhouette_search && (back_open || ahead_open); ++k) {
+        if (ahead_open && silhouette_ends(source + k * along, across, rt_size, full_size, ahead_depth, ahead)) {
+            ahead_open = false;
+            ahead_end = float(k) - 0.5;
+        }
+        if (back_open && silhouette_ends(source - k * along, across, rt_size, full_size, back_depth, back)) {
+            back_open = false;
+            back_end = float(k) - 0.5;
+        }
+    }
+    float middle = 0.5 * (ahead_end - back_end);
+    vec2 reach;
+    for (int corner = 0; corner < 2; ++corner) {
+        float at = corner == 0 ? -0.5 : 0.5;
+        if (at >= middle) reach[corner] = ahead < 0.0 ? HALF_WAY : mix(HALF_WAY, ahead, (at - middle) / (ahead_end - middle));
+        else reach[corner] = back < 0.0 ? HALF_WAY : mix(HALF_WAY, back, (middle - at) / (middle + back_end));
+    }
+    return reach;
+}
+
+// Whether `neighbour`, across a side the surface does not continue past, is a surface it hides
+// that reflects too: geometry farther away, above the plane (`ndc_xy` is where it is).
+bool hides_reflecting(vec4 self, vec4 neighbour, vec2 ndc_xy) {
+    if (neighbour.w < 0.5 || neighbour.z >= self.z) return false;  // reversed-Z: farther is smaller
+    vec4 ndc_point = vec4(ndc_xy, neighbour.z, 1.0);
+    return height_above_plane(ndc_point) > min_height_per_distance / dot(relative_w_from_ndc, ndc_point);
+}
+#endif
+
+// The reach of a side the surface does not continue past (see the header): a whole step toward a
+// nearer surface, else half way.
+float side_reach(vec4 self, vec4 neighbour) {
+    return neighbour.w > 0.5 && neighbour.z > self.z ? BEHIND_REACH : HALF_WAY;
+}
+
 // False where the source reflects nothing: background, at or under the plane, an image behind the
 // camera, turned away from the mirror, or off the screen. Else its height and the corners of the
 // quadrilateral it covers, in target texels, in the order (-,-), (+,-), (+,+), (-,+) of source x
@@ -268,14 +366,30 @@ bool mirror_footprint(ivec2 source, ivec2 rt_size, out float height, out vec2 c0
             else if (mx_ok && py_ok && cross2(mx, py) < 0.0) { step_x = mx; step_y = py; }
             else if (mx_ok && my_ok && cross2(mx, my) < 0.0) { step_x = mx; step_y = my; }
         }
-        // Where the surface ends between this source's sample and the next one's (at RT scale 1
-        // its texel's edge; elsewhere the samples are not at the texels' centres), the best guess
-        // is half way.
-        vec2 half_x = 0.5 * step_x, half_y = 0.5 * step_y;
-        if (!shared0) c0 = centre - half_x - half_y;
-        if (!shared1) c1 = centre + half_x - half_y;
-        if (!shared2) c2 = centre + half_x + half_y;
-        if (!shared3) c3 = centre - half_x + half_y;
+        // Each side's reach at its two corners, (-, +) along the other axis; where the surface
+        // continues, half way (the shared corners' place, where the cell could not give it).
+        vec2 right = vec2(x11 ? HALF_WAY : side_reach(n11, n21)), left = vec2(x01 ? HALF_WAY : side_reach(n11, n01));
+        vec2 up = vec2(y11 ? HALF_WAY : side_reach(n11, n12)), down = vec2(y10 ? HALF_WAY : side_reach(n11, n10));
+#if SILHOUETTE_SEARCH
+        // One silhouette a source at most (one loop: see silhouette_reach): the first side that
+        // hides a reflecting surface.
+        int hiding = !x11 && hides_reflecting(n11, n21, vec2(xs.z, ys.y)) ? 0
+                   : !x01 && hides_reflecting(n11, n01, vec2(xs.x, ys.y)) ? 1
+                   : !y11 && hides_reflecting(n11, n12, vec2(xs.y, ys.z)) ? 2
+                   : !y10 && hides_reflecting(n11, n10, vec2(xs.y, ys.x)) ? 3 : -1;
+        if (hiding >= 0) {
+            ivec2 across = hiding == 0 ? ivec2(1, 0) : hiding == 1 ? ivec2(-1, 0) : hiding == 2 ? ivec2(0, 1) : ivec2(0, -1);
+            vec2 reach = silhouette_reach(source, across, ivec2(across.y != 0, across.x != 0), depth, rt_size, full_size);
+            if (hiding == 0) right = reach;
+            else if (hiding == 1) left = reach;
+            else if (hiding == 2) up = reach;
+            else down = reach;
+        }
+#endif
+        if (!shared0) c0 = centre - left.x * step_x - down.x * step_y;
+        if (!shared1) c1 = centre + right.x * step_x - down.y * step_y;
+        if (!shared2) c2 = centre + right.y * step_x + up.y * step_y;
+        if (!shared3) c3 = centre - left.y * step_x + up.x * step_y;
     }
     // A surface turned away from the mirror (or edge-on to it) is behind what the mirror shows.
     if (signed_area(c0, c1, c2, c3) >= 0.0) return false;

@@ -92,10 +92,11 @@ def image_steps(images: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
 
 def footprint_reach(images: np.ndarray) -> np.ndarray:
     """How far from its image a source's quadrilateral can reach, in RT texels: its corners are
-    interpolated from, or extrapolated by half a step toward, the images of its eight neighbours,
-    or where a corner's fourth source is off the surface, from the completion of the other three
-    (within twice the farthest neighbour's distance); 1.5 times the farthest of the eight holds
-    every case. One texel where no neighbour is geometry."""
+    interpolated from the images of its eight neighbours, or where a corner's fourth source is off
+    the surface, from the completion of the other three (within twice the farthest neighbour's
+    distance), or extrapolated by up to a whole step along each axis (toward a nearer surface, or
+    at a silhouette's staircase), each step no longer than the farthest neighbour's distance: twice
+    the farthest of the eight holds every case. One texel where no neighbour is geometry."""
     padded = np.pad(images, ((1, 1), (1, 1), (0, 0)), constant_values=np.nan)
     height, width = images.shape[:2]
     farthest = np.full((height, width), np.nan)
@@ -104,4 +105,4 @@ def footprint_reach(images: np.ndarray) -> np.ndarray:
             if dx or dy:
                 neighbour = padded[1 + dy:1 + dy + height, 1 + dx:1 + dx + width]
                 farthest = np.fmax(farthest, np.linalg.norm(neighbour - images, axis=-1))
-    return 1.5 * np.nan_to_num(farthest, nan=1.0)
+    return 2.0 * np.nan_to_num(farthest, nan=1.0)

@@ -3,6 +3,7 @@ the mirror geometry, in both encodings where they differ; and the properties tha
 any camera and parameters (hypothesis)."""
 
 import math
+from dataclasses import replace
 
 import numpy as np
 import pytest
@@ -83,6 +84,20 @@ def test_exact_encoding_survives_camera_roll(results, roll):
     assert results[roll, "exact"]["gap_db"] <= upright + 1.0
     if roll != "roll 30":
         assert results[roll, "seed"]["gap_db"] >= upright + 10.0
+
+
+@pytest.mark.parametrize("encoding", ENCODINGS)
+def test_a_slanted_silhouette_is_placed_between_its_samples(ctx, results, encoding):
+    """Columns leaning before a wall: following their sides' staircases puts the edge where the
+    ceiling has it, to within a dB; putting it half way between samples everywhere leaves streaks
+    of the wall shown as column (and the reverse) that cost more at the edges."""
+    case = CASES["slanted columns before a wall"]
+    followed = results[case.name, encoding]
+    assert followed["gap_db"] <= 1.0
+    renderer = hardcases.renderer_for(ctx, case)
+    half_way = hardcases.run_case(renderer, replace(case, params={**case.params, "silhouette_search": 0}), encoding)
+    assert followed["classes"]["edges"]["rmse"] <= 0.9 * half_way["classes"]["edges"]["rmse"]
+    assert followed["gap_db"] <= half_way["gap_db"] - 0.5
 
 
 @pytest.mark.parametrize("encoding", ENCODINGS)

@@ -100,6 +100,32 @@ color = [0.8, 0.3, 0.2]
 """ for index in range(12))
 GROUND_CLEARANCE = 0.3  # of the boxes above the ground's top face
 
+# Four tall thin columns leaning 5 degrees either way before a wall: their sides are long
+# silhouettes a step at a time, which the mirror, looking up at them, stretches into streaks.
+SLANTED_COLUMNS = """
+background = [0.05, 0.05, 0.07]
+[camera]
+position = [0.0, 1.2, 5.0]
+target = [0.0, 0.3, 0.0]
+[light]
+direction = [-0.3, -1.0, -0.5]
+[floor]
+extent = [40.0, 40.0]
+""" + "".join(f"""[[objects]]
+name = "column_{index}"
+shape = "box"
+size = [0.25, 3.0, 0.25]
+position = [{-1.5 + index}, 1.5, 0.0]
+rotation = [0.0, 30.0, {5.0 if index % 2 else -5.0}]
+color = [0.85, 0.2, 0.15]
+""" for index in range(4)) + """[[objects]]
+name = "wall"
+shape = "box"
+size = [8.0, 4.0, 0.2]
+position = [0.0, 2.0, -2.0]
+color = [0.7, 0.7, 0.65]
+"""
+
 
 def box_and_wall(y: float = 0.0, near: float = 0.1, far: float = 100.0, box_y: float = 0.5) -> str:
     return BOX_AND_WALL.format(y=y, box_y=y + box_y, wall_y=y + 1.5, near=near, far=far)
@@ -167,6 +193,8 @@ CASES = [
          why="past the seed hash's 12 bits: the seed encoding refuses it"),
     Case("fade widths 0", box_and_wall(), params={"fade_vertical": 0.0, "fade_horizontal": 0.0}, why="hard edges"),
     Case("LR stretch off", box_and_wall(), params={"lr_stretch_intensity": 0.0}, why="the stretch's low extreme"),
+    Case("slanted columns before a wall", SLANTED_COLUMNS, params=dict(metrics.NOTHING_HIDDEN),
+         why="long silhouettes over a reflecting surface, stretched by the mirror: the edge between samples"),
     Case("LR stretch strongest", box_and_wall(), params={"lr_stretch_threshold": 0.0, "lr_stretch_intensity": 8.0},
          why="the stretch's high extreme: it smears"),
 ]

@@ -31,7 +31,7 @@ from ...view import FrameView
 from ..targets import FrameTargets, remade
 from .clear import ClearPass
 from .pick import PickPass
-from .project import ProjectPass, mirror_uniforms
+from .project import ProjectPass, mirror_defines, mirror_uniforms
 from .resolve import ResolvePass
 from .targets import EMPTY_HASH, Layout, SSPRTargets, decode_exact_sources, decode_sources, rt_size
 from .temporal import History, TemporalPass
@@ -74,13 +74,14 @@ class SSPR:
         with timer.measure("sspr_clear"):
             self.clear.run(self.targets)
         if view.sees_mirror:
+            defines = mirror_defines(params)
             uniforms = mirror_uniforms(view, params, layout.size, sampling.offset)
             with timer.measure("sspr_project"):
-                self.project.run(frame, self.targets, uniforms)
+                self.project.run(frame, self.targets, defines, uniforms)
             if layout.encoding == "exact":
                 self.ctx.memory_barrier(between_passes)
                 with timer.measure("sspr_pick"):
-                    self.pick.run(frame, self.targets, uniforms)
+                    self.pick.run(frame, self.targets, defines, uniforms)
             self.ctx.memory_barrier(between_passes)
         with timer.measure("sspr_resolve"):
             self.resolve.run(frame, self.targets, params, view, sampling)

@@ -1,6 +1,7 @@
 """SSPR Project, the seed's DrawProjectBuffer (glsl/sspr_project.comp, glsl/sspr_mirror.glsl).
 
-Reads: the full-size scene depth; the view, the plane and the SSPRRender parameters.
+Reads: the full-size scene depth (around occluding edges, up to silhouette_search texels along
+       them); the view, the plane and the SSPRRender parameters.
 Writes: layer 0 of targets.projection, by atomic min of each source's key into the target texels
         its mirrored quadrilateral covers: the seed's hash, or (exact) its height above the plane.
 """
@@ -31,6 +32,11 @@ SELF_REFLECTION_FOOTPRINTS = 0.05
 CONTINUITY_FOOTPRINTS = 16.0
 
 
+def mirror_defines(params: Params) -> dict[str, int]:
+    """What glsl/sspr_mirror.glsl is compiled for: Project and Pick the same."""
+    return {"SILHOUETTE_SEARCH": int(params.silhouette_search > 0)}
+
+
 def mirror_uniforms(view: FrameView, params: Params, rt_size: tuple[int, int],
                     sample_offset: tuple[int, int] = (0, 0)) -> dict:
     """What glsl/sspr_mirror.glsl reads: Project and Pick set the same."""
@@ -46,6 +52,7 @@ def mirror_uniforms(view: FrameView, params: Params, rt_size: tuple[int, int],
         "min_height_per_distance": SELF_REFLECTION_FOOTPRINTS * footprint_per_distance,
         "max_depth_step": CONTINUITY_FOOTPRINTS * footprint_per_distance,
         "sample_offset": sample_offset,
+        **({"silhouette_search": params.silhouette_search} if params.silhouette_search > 0 else {}),
     }
 
 
@@ -55,8 +62,8 @@ class ProjectPass:
     def __init__(self, ctx: moderngl.Context):
         self.shaders = ShaderVariants(ctx, self.shader_file)
 
-    def run(self, frame: FrameTargets, targets: SSPRTargets, uniforms: dict):
-        shader = self.shaders(targets.layout.defines())
+    def run(self, frame: FrameTargets, targets: SSPRTargets, defines: dict, uniforms: dict):
+        shader = self.shaders({**targets.layout.defines(), **defines})
         set_uniforms(shader, {"rt_size": targets.size, **uniforms})
         frame.depth.use(TextureUnit.SCENE_DEPTH)
         targets.bind_projection()
