@@ -41,7 +41,7 @@ __all__ = ["SSPR", "SSPRTargets", "decode_exact_sources", "decode_sources", "rt_
 
 class SSPR:
     name = "sspr"
-    bench_settings = ({"rt_scale": 1}, {"rt_scale": 2}, {"rt_scale": 4},
+    bench_settings = ({"rt_scale": 1}, {"rt_scale": 2}, {"rt_scale": 4}, {"rt_scale": 1, "silhouette_search": 0},
                       {"rt_scale": 1, "encoding": "exact"}, {"rt_scale": 2, "encoding": "exact"},
                       {"rt_scale": 2, "projection_buffer": "ssbo"}, {"rt_scale": 2, "temporal_history": 0.8})
 
