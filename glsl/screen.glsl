@@ -29,3 +29,10 @@ ivec2 sampled_texel(ivec2 rt_texel, ivec2 rt_size, ivec2 full_size) {
     return ivec2(moved.x >= 0 && moved.x < full_size.x ? moved.x : under.x,
                  moved.y >= 0 && moved.y < full_size.y ? moved.y : under.y);
 }
+
+// Two depths of one continuous surface: both geometry, apart by at most `max_step` of the nearer's
+// depth (reversed-Z: depth is affine in screen space on a plane, and its relative step that of
+// the distance; sspr/project.py's CONTINUITY_FOOTPRINTS gives the step for neighbouring samples).
+bool same_surface(float a, float b, float max_step) {
+    return !is_background(a) && !is_background(b) && abs(a - b) <= max_step * max(a, b);
+}

@@ -28,9 +28,10 @@
 // step, and half way between its samples in the middle of a run without one. A mirror that
 // magnifies the surface turns a quarter texel of error there into a streak of wrong texels, so
 // Project follows the edge up to `silhouette_search` samples each way (compiled out at 0: half way
-// everywhere).
-// Toward the background or the floor itself, half way: nothing behind would fill a texel the
-// edge gave up, and an empty texel costs more than a misplaced one.
+// everywhere). Over the background it follows the edge too, but lets it reach only farther than
+// half way: pulled in, an edge leaves empty texels that nothing behind fills, and where a box's
+// vertical side meets its slanted bottom edge the walk reads the corner as one line's step and
+// would pull the side in. Over the floor itself (which the mirror does not show), half way.
 //
 // The code keeps the 3x3 neighbourhood in named variables, not arrays: a compiler may put an
 // array that loops index in memory, which costs a software rasterizer more than all the math.
@@ -193,10 +194,6 @@ float source_depth(ivec2 texel, ivec2 rt_size, ivec2 full_size) {
 #endif
 }
 
-// `continuous` by depth alone: what following an edge can afford.
-bool same_surface(float a, float b) {
-    return !is_background(a) && !is_background(b) && abs(a - b) <= max_depth_step * max(a, b);
-}
 
 // One step of following a silhouette along its run: true where the run ends at `at`, with the
 // reach there in steps across (0 where the surface steps back a texel, the edge crossing the last
@@ -205,11 +202,11 @@ bool same_surface(float a, float b) {
 bool silhouette_ends(ivec2 at, ivec2 across, ivec2 rt_size, ivec2 full_size, inout float previous, out float reach) {
     reach = -1.0;
     float here = source_depth(at, rt_size, full_size);
-    if (!same_surface(here, previous)) {
-        reach = same_surface(source_depth(at - across, rt_size, full_size), previous) ? 0.0 : -1.0;
+    if (!same_surface(here, previous, max_depth_step)) {
+        reach = same_surface(source_depth(at - across, rt_size, full_size), previous, max_depth_step) ? 0.0 : -1.0;
         return true;
     }
-    if (same_surface(source_depth(at + across, rt_size, full_size), here)) {
+    if (same_surface(source_depth(at + across, rt_size, full_size), here, max_depth_step)) {
         reach = 1.0;
         return true;
     }
@@ -372,14 +369,21 @@ bool mirror_footprint(ivec2 source, ivec2 rt_size, out float height, out vec2 c0
         vec2 up = vec2(y11 ? HALF_WAY : side_reach(n11, n12)), down = vec2(y10 ? HALF_WAY : side_reach(n11, n10));
 #if SILHOUETTE_SEARCH
         // One silhouette a source at most (one loop: see silhouette_reach): the first side that
-        // hides a reflecting surface.
+        // hides a reflecting surface, else the first over the background (on the RT), where the
+        // edge may only reach farther than half way (see the header).
         int hiding = !x11 && hides_reflecting(n11, n21, vec2(xs.z, ys.y)) ? 0
                    : !x01 && hides_reflecting(n11, n01, vec2(xs.x, ys.y)) ? 1
                    : !y11 && hides_reflecting(n11, n12, vec2(xs.y, ys.z)) ? 2
                    : !y10 && hides_reflecting(n11, n10, vec2(xs.y, ys.x)) ? 3 : -1;
+        bool over_background = hiding < 0;
+        if (over_background) {
+            hiding = !x11 && right_in && is_background(n21.z) ? 0 : !x01 && left_in && is_background(n01.z) ? 1
+                   : !y11 && above_in && is_background(n12.z) ? 2 : !y10 && below_in && is_background(n10.z) ? 3 : -1;
+        }
         if (hiding >= 0) {
             ivec2 across = hiding == 0 ? ivec2(1, 0) : hiding == 1 ? ivec2(-1, 0) : hiding == 2 ? ivec2(0, 1) : ivec2(0, -1);
             vec2 reach = silhouette_reach(source, across, ivec2(across.y != 0, across.x != 0), depth, rt_size, full_size);
+            if (over_background) reach = max(reach, vec2(HALF_WAY));
             if (hiding == 0) right = reach;
             else if (hiding == 1) left = reach;
             else if (hiding == 2) up = reach;

@@ -2,6 +2,16 @@
 // SSPR Resolve (the seed's GetReflect): decode each texel's winning source and fetch its colour.
 // The reflection is premultiplied by the source's fade, so that bilinear upsampling in the floor
 // pass does not bleed black from empty texels.
+//
+// Where to read it (SURFACE_READ, resolve.py). The source covers the texel, but its sample lies
+// where the source's own image lands, up to a texel from the texel's centre (RT scale 1), and
+// further at larger RT scales: read there, smooth shading is shown off its place. The texel shows
+// the point where its mirror ray meets the source's surface; near the sample the surface is the
+// plane through the sample and its neighbours' on the same surface, and a projective map (the
+// mirror, and NDC itself) keeps planes planes, so the ray meets it in one division, in the main
+// view's NDC. That point is read bilinearly where the four texels a bilinear read mixes there are
+// the source's surface; elsewhere (at an edge, where the surface is not known around the sample,
+// or where the point lands more than a texel from the sample) the sample is read as before.
 layout(local_size_x = GROUP_SIZE, local_size_y = GROUP_SIZE) in;
 #include "screen.glsl"
 #include "sspr_winner.glsl"
@@ -10,6 +20,60 @@ layout(local_size_x = GROUP_SIZE, local_size_y = GROUP_SIZE) in;
 layout(binding = TEXTURE_SCENE_COLOR) uniform sampler2D scene_color;           // full size, bilinear
 layout(rgba8, binding = IMAGE_OUTPUT) uniform writeonly image2D reflection;   // RT size
 uniform bool samples_jittered;  // this frame samples at sample_offset (screen.glsl), a history's jitter
+
+#if SURFACE_READ
+layout(binding = TEXTURE_SCENE_DEPTH) uniform sampler2D scene_depth;  // full size
+uniform mat4 mirror_clip_from_ndc;  // its own inverse: the mirror is an involution (view.py)
+uniform float max_depth_step;       // sspr_mirror.glsl's: neighbouring samples on one surface
+uniform bool read_surface;          // false under an LR stretch, or where nothing was projected (resolve.py)
+
+// The homogeneous NDC point an RT texel's source samples (w = 0 off the RT or on the background).
+vec4 sample_point(ivec2 rt_texel, ivec2 full_size) {
+    if (any(lessThan(rt_texel, ivec2(0))) || any(greaterThanEqual(rt_texel, rt_size))) return vec4(0.0);
+    ivec2 sampled = sampled_texel(rt_texel, rt_size, full_size);
+    float depth = texelFetch(scene_depth, sampled, 0).r;
+    return is_background(depth) ? vec4(0.0) : ndc_from_depth((vec2(sampled) + 0.5) / vec2(full_size), depth);
+}
+
+// The neighbour a step along `axis` on the source's surface, or the one a step back.
+vec4 surface_neighbour(ivec2 source, ivec2 axis, vec4 self, ivec2 full_size, out bool found) {
+    vec4 ahead = sample_point(source + axis, full_size);
+    found = ahead.w > 0.0 && same_surface(ahead.z, self.z, max_depth_step);
+    if (found) return ahead;
+    vec4 back = sample_point(source - axis, full_size);
+    found = back.w > 0.0 && same_surface(back.z, self.z, max_depth_step);
+    return back;
+}
+
+// Where in the main view the mirror ray of `texel` meets the plane of the winning source's surface
+// (through its sample and its neighbours' on the same surface): the point the texel shows, to
+// below a texel. False where the source's surface is not known around it, the point is not within
+// a texel of the source's, or the main view shows another surface there.
+bool surface_point(ivec2 texel, ivec2 source, ivec2 full_size, out vec2 uv) {
+    uv = vec2(0.0);
+    vec4 self = sample_point(source, full_size);
+    bool along_x, along_y;
+    vec4 x_neighbour = surface_neighbour(source, ivec2(1, 0), self, full_size, along_x);
+    vec4 y_neighbour = surface_neighbour(source, ivec2(0, 1), self, full_size, along_y);
+    if (self.w <= 0.0 || !along_x || !along_y) return false;
+    vec3 normal = cross(x_neighbour.xyz - self.xyz, y_neighbour.xyz - self.xyz);
+    vec4 plane = vec4(normal, -dot(normal, self.xyz));
+    // The ray's points, as main-view homogeneous NDC: the target's NDC (x, y, z) through the mirror.
+    vec2 ndc = (vec2(texel) + 0.5) / vec2(rt_size) * 2.0 - 1.0;
+    vec4 far_end = mirror_clip_from_ndc * vec4(ndc, 0.0, 1.0);
+    vec4 along = mirror_clip_from_ndc[2];
+    float rate = dot(plane, along);
+    if (abs(rate) <= 1e-12 * length(plane) * length(along)) return false;
+    vec4 hit = far_end - (dot(plane, far_end) / rate) * along;
+    if (hit.w <= 0.0) return false;
+    uv = hit.xy / hit.w * 0.5 + 0.5;
+    vec2 apart = uv * vec2(rt_size) - (vec2(source) + 0.5);
+    if (any(greaterThan(abs(apart), vec2(1.0)))) return false;
+    vec4 depths = textureGather(scene_depth, uv);  // the texels a bilinear read there mixes
+    return same_surface(depths.x, self.z, max_depth_step) && same_surface(depths.y, self.z, max_depth_step)
+        && same_surface(depths.z, self.z, max_depth_step) && same_surface(depths.w, self.z, max_depth_step);
+}
+#endif
 
 void main() {
     ivec2 texel = ivec2(gl_GlobalInvocationID.xy);
@@ -29,6 +93,11 @@ void main() {
         ivec2 full_size = textureSize(scene_color, 0);
         source_uv = (vec2(sampled_texel(source, rt_size, full_size)) + 0.5) / vec2(full_size);
     }
+#if SURFACE_READ
+    // Where the texel's mirror ray meets the source's surface: the point it shows.
+    vec2 surface_uv;
+    if (read_surface && surface_point(texel, source, textureSize(scene_color, 0), surface_uv)) source_uv = surface_uv;
+#endif
     vec3 color = textureLod(scene_color, source_uv, 0.0).rgb;
     imageStore(reflection, texel, vec4(color * fade, fade));
 }

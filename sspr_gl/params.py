@@ -29,6 +29,7 @@ METHODS = ("sspr", "planar", "ssr")
 ENCODINGS = ("seed", "exact")
 PROJECTION_BUFFERS = ("image", "ssbo")
 SWITCH = ("off", "on")
+COLOR_READS = ("surface", "sample")
 
 
 @dataclass(frozen=True)
@@ -113,6 +114,14 @@ class Params:
         RENDER, "choice", 1,
         "RTScale: the reflection is computed at ceil(W/scale) x ceil(H/scale) (SSPR, and SSR "
         "too). Higher is faster and blurrier, and flickers more in motion.", choices=RT_SCALES)
+    color_read: str = _param(
+        RENDER, "choice", "surface",
+        "SSPR Resolve: where a texel reads its winning source's colour. surface: where the texel's "
+        "mirror ray meets the plane of the source's surface (through its sample and its "
+        "neighbours' on that surface), which is the point the texel shows, read bilinearly where the "
+        "four texels around it are that surface; sample: at the source's own sample (the seed's "
+        "read: at RT scale 1 up to half a texel off). The LR stretch moves images off the mirror's "
+        "mapping, so with it on the read is the sample's.", choices=COLOR_READS)
     silhouette_search: int = _param(
         RENDER, "int", 32,
         "SSPR: how many texels Project follows an edge where a surface hides another that reflects "

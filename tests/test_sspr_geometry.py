@@ -179,9 +179,10 @@ def test_zero_fade_widths_give_full_alpha(ctx, renderers):
 
 
 def test_resolve_reads_the_source_colour(ctx, renderers):
-    """The resolved colour is the scene colour at the decoded source, times its fade."""
+    """Read at the sample (color_read = sample; the surface read has tests of its own), the
+    resolved colour is the scene colour at the decoded source, times its fade."""
     renderer = renderers("default")
-    params = renderer.scene.params.replace(rt_scale=1, fade_vertical=0.3, fade_horizontal=0.35)
+    params = renderer.scene.params.replace(rt_scale=1, fade_vertical=0.3, fade_horizontal=0.35, color_read="sample")
     frame = renderer.render((160, 90), params, dump=True)
     buffers = frame.buffers
     written = buffers["source"][..., 0] >= 0

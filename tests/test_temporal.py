@@ -112,9 +112,9 @@ def test_a_jittered_history_reads_one_texel_a_frame_the_centre_among_them(render
     seen = []
     resolve = ResolvePass.run
 
-    def recording(self, frame, targets, params, view, sampling=CENTRES):
+    def recording(self, frame, targets, params, view, sampling=CENTRES, *rest):
         seen.append(sampling)
-        resolve(self, frame, targets, params, view, sampling)
+        resolve(self, frame, targets, params, view, sampling, *rest)
     monkeypatch.setattr(ResolvePass, "run", recording)
     for _ in range(5):
         renderer.render(SIZE, with_history(renderer, rt_scale=2, temporal_jitter="on"))

@@ -42,6 +42,7 @@ __all__ = ["SSPR", "SSPRTargets", "decode_exact_sources", "decode_sources", "rt_
 class SSPR:
     name = "sspr"
     bench_settings = ({"rt_scale": 1}, {"rt_scale": 2}, {"rt_scale": 4}, {"rt_scale": 1, "silhouette_search": 0},
+                      {"rt_scale": 1, "color_read": "sample"},
                       {"rt_scale": 1, "encoding": "exact"}, {"rt_scale": 2, "encoding": "exact"},
                       {"rt_scale": 2, "projection_buffer": "ssbo"}, {"rt_scale": 2, "temporal_history": 0.8})
 
@@ -73,6 +74,7 @@ class SSPR:
 
         with timer.measure("sspr_clear"):
             self.clear.run(self.targets)
+        uniforms = None
         if view.sees_mirror:
             defines = mirror_defines(params)
             uniforms = mirror_uniforms(view, params, layout.size, sampling.offset)
@@ -84,7 +86,7 @@ class SSPR:
                     self.pick.run(frame, self.targets, defines, uniforms)
             self.ctx.memory_barrier(between_passes)
         with timer.measure("sspr_resolve"):
-            self.resolve.run(frame, self.targets, params, view, sampling)
+            self.resolve.run(frame, self.targets, params, view, sampling, uniforms)
         # With a history, the temporal pass's image stores also overwrite the texture the last
         # frame's passes sampled.
         self.ctx.memory_barrier(moderngl.TEXTURE_FETCH_BARRIER_BIT | moderngl.TEXTURE_UPDATE_BARRIER_BIT

@@ -1,10 +1,11 @@
 """SSPR Resolve, the seed's GetReflect (glsl/sspr_resolve.comp).
 
 Reads: the winner layer of targets.projection (the hash, or the exact encoding's picked source);
-       the full-size scene colour; the fade widths.
-Writes: targets.reflection, premultiplied RGBA: the winning source's colour times its fade (found
-        from the source's position), and alpha = fade. Texels no source reached keep Clear's
-        (0, 0, 0, 0).
+       the full-size scene colour; the fade widths; with color_read = surface, the full-size scene
+       depth around each winner's sample and the mirror.
+Writes: targets.reflection, premultiplied RGBA: the winning source's colour (at its sample, or
+        where the texel's mirror ray meets its surface) times its fade (found from the source's
+        position), and alpha = fade. Texels no source reached keep Clear's (0, 0, 0, 0).
 """
 
 import dataclasses
@@ -37,6 +38,15 @@ class Sampling:
 CENTRES = Sampling()  # a frame without jitter: every frame without a history
 
 
+def surface_read_uniforms(params: Params, mirror: dict | None) -> dict:
+    """What the surface read (color_read = surface) takes of Project's uniforms (`mirror`, None
+    where nothing was projected). It reads at the samples under an LR stretch, which moves images
+    off the mirror's mapping the read inverts: a uniform, so that the stretch compiles nothing."""
+    if mirror is None or params.lr_stretch_intensity > 0.0:
+        return {"read_surface": False}
+    return {"read_surface": True, **{name: mirror[name] for name in ("mirror_clip_from_ndc", "max_depth_step")}}
+
+
 def winner_uniforms(view: FrameView) -> dict:
     """What glsl/sspr_winner.glsl reads: Resolve and the temporal pass find a texel's source alike."""
     return {"down_clip": tuple(view.clip_from_world @ (0.0, -1.0, 0.0, 0.0)), "hole_march": HOLE_MARCH}
@@ -47,11 +57,16 @@ class ResolvePass:
         self.shaders = ShaderVariants(ctx, "sspr_resolve.comp")
 
     def run(self, frame: FrameTargets, targets: SSPRTargets, params: Params, view: FrameView,
-            sampling: Sampling = CENTRES):
-        shader = self.shaders(targets.layout.defines())
+            sampling: Sampling = CENTRES, mirror: dict | None = None):
+        """`mirror`: Project's uniforms (mirror_uniforms), None where nothing was projected."""
+        surface_read = params.color_read == "surface"
+        shader = self.shaders({**targets.layout.defines(), "SURFACE_READ": int(surface_read)})
         set_uniforms(shader, {"rt_size": targets.size, "fade_vertical": params.fade_vertical,
                               "fade_horizontal": params.fade_horizontal, "sample_offset": sampling.offset,
-                              "samples_jittered": sampling.jittered, **winner_uniforms(view)})
+                              "samples_jittered": sampling.jittered, **winner_uniforms(view),
+                              **(surface_read_uniforms(params, mirror) if surface_read else {})})
+        if surface_read:
+            frame.depth.use(TextureUnit.SCENE_DEPTH)
         frame.color.use(TextureUnit.SCENE_COLOR)
         targets.bind_projection()
         targets.reflection.bind_to_image(ImageUnit.OUTPUT, read=False, write=True)
