@@ -125,10 +125,11 @@ class Params:
     silhouette_search: int = _param(
         RENDER, "int", 32,
         "SSPR: how many texels Project follows an edge where a surface hides another that reflects "
-        "too, to place the edge between the samples from the steps of its staircase (as "
-        "morphological antialiasing does). A mirror that magnifies the surface shows a quarter "
-        "texel of misplaced edge as a streak. 0 puts every such edge half way; more costs more "
-        "at occluding edges only.", 0, 64)
+        "too (or the background, where the edge may only reach farther than half way), to place "
+        "the edge between the samples from the steps of its staircase (as morphological "
+        "antialiasing does). A mirror that magnifies the surface shows a quarter texel of "
+        "misplaced edge as a streak. 0 puts every such edge half way; more costs more at "
+        "occluding edges only.", 0, 64)
     temporal_history: float = _param(
         RENDER, "float", 0.0,
         "SSPR temporal history: the weight of the last frame's reflection, reprojected into this "
