@@ -12,7 +12,7 @@ from hypothesis import strategies as st
 from mirror_math import footprint_reach, image_steps, rt_sources, source_images
 
 from sspr_gl.frame import Renderer
-from sspr_gl.params import ENCODINGS, SPECS
+from sspr_gl.params import COLOR_READS, ENCODINGS, SPECS
 from sspr_gl.passes.sspr.resolve import HOLE_MARCH
 from sspr_gl.scene import Camera
 from sspr_gl.scene.loader import load_scene_text
@@ -183,6 +183,7 @@ def parameters():
         "rt_scale": st.sampled_from(SPECS["rt_scale"].choices),
         "fade_vertical": st.floats(0.0, 1.0), "fade_horizontal": st.floats(0.0, 1.0),
         "lr_stretch_threshold": st.floats(0.0, 1.0), "lr_stretch_intensity": st.floats(0.0, 8.0),
+        "color_read": st.sampled_from(COLOR_READS), "silhouette_search": st.integers(0, 64),
     })
 
 
