@@ -120,7 +120,7 @@ class Params:
         "mirror ray meets the plane of the source's surface (through its sample and its "
         "neighbours' on that surface), which is the point the texel shows, read bilinearly where the "
         "four texels around it are that surface; sample: at the source's own sample (the seed's "
-        "read: at RT scale 1 up to half a texel off). The LR stretch moves images off the mirror's "
+        "read: at RT scale 1 up to a texel off). The LR stretch moves images off the mirror's "
         "mapping, so with it on the read is the sample's.", choices=COLOR_READS)
     silhouette_search: int = _param(
         RENDER, "int", 32,
