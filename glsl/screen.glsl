@@ -36,3 +36,23 @@ ivec2 sampled_texel(ivec2 rt_texel, ivec2 rt_size, ivec2 full_size) {
 bool same_surface(float a, float b, float max_step) {
     return !is_background(a) && !is_background(b) && abs(a - b) <= max_step * max(a, b);
 }
+
+// The depth an RT texel's source samples (at sampled_texel), the background's (0) off the RT.
+float source_depth(sampler2D depth, ivec2 rt_texel, ivec2 rt_size, ivec2 full_size) {
+    if (any(lessThan(rt_texel, ivec2(0))) || any(greaterThanEqual(rt_texel, rt_size))) return 0.0;
+#ifdef RT_IS_FULL_SIZE
+#if RT_IS_FULL_SIZE
+    // The RT is the screen (RT scale 1, nothing jitters): each source samples its own texel.
+    // sampled_texel's divisions would double the silhouette walk's cost on a software rasterizer.
+    return texelFetch(depth, rt_texel, 0).r;
+#endif
+#endif
+    return texelFetch(depth, sampled_texel(rt_texel, rt_size, full_size), 0).r;
+}
+
+// The homogeneous NDC point an RT texel's source samples; w = 0 off the RT or on the background.
+vec4 source_point(sampler2D depth, ivec2 rt_texel, ivec2 rt_size, ivec2 full_size) {
+    float sampled_depth = source_depth(depth, rt_texel, rt_size, full_size);
+    if (is_background(sampled_depth)) return vec4(0.0);
+    return ndc_from_depth((vec2(sampled_texel(rt_texel, rt_size, full_size)) + 0.5) / vec2(full_size), sampled_depth);
+}

@@ -80,6 +80,12 @@ float height_above_plane(vec4 ndc_point) {
     return dot(relative_y_from_ndc, ndc_point) / dot(relative_w_from_ndc, ndc_point) + camera_height;
 }
 
+// Whether a point `height` above the plane stands off it: higher than min_height_per_distance of
+// its view depth (project.py: lower, it could only reflect onto itself).
+bool off_the_plane(vec4 ndc_point, float height) {
+    return height > min_height_per_distance / dot(relative_w_from_ndc, ndc_point);
+}
+
 // A neighbour's image: (target x, target y, depth, 1) where it is geometry with an image in front
 // of the camera, else (0, 0, depth, 0). `column` and `row` are the parts of the mirror's matrix
 // product its column and its row of the 3x3 share.
@@ -184,29 +190,18 @@ bool covers(vec2 c0, vec2 c1, vec2 c2, vec2 c3, vec2 point) {
 
 #if SILHOUETTE_SEARCH
 uniform int silhouette_search;
-// The depth an RT texel's source samples; the background's off the RT.
-float source_depth(ivec2 texel, ivec2 rt_size, ivec2 full_size) {
-    if (any(lessThan(texel, ivec2(0))) || any(greaterThanEqual(texel, rt_size))) return 0.0;
-#if RT_IS_FULL_SIZE
-    return texelFetch(scene_depth, texel, 0).r;
-#else
-    return texelFetch(scene_depth, sampled_texel(texel, rt_size, full_size), 0).r;
-#endif
-}
-
-
 // One step of following a silhouette along its run: true where the run ends at `at`, with the
 // reach there in steps across (0 where the surface steps back a texel, the edge crossing the last
 // sample's column; 1 where it steps out a texel; -1 where it ends, a corner). `previous` is the
 // depth of the run's last sample.
 bool silhouette_ends(ivec2 at, ivec2 across, ivec2 rt_size, ivec2 full_size, inout float previous, out float reach) {
     reach = -1.0;
-    float here = source_depth(at, rt_size, full_size);
+    float here = source_depth(scene_depth, at, rt_size, full_size);
     if (!same_surface(here, previous, max_depth_step)) {
-        reach = same_surface(source_depth(at - across, rt_size, full_size), previous, max_depth_step) ? 0.0 : -1.0;
+        reach = same_surface(source_depth(scene_depth, at - across, rt_size, full_size), previous, max_depth_step) ? 0.0 : -1.0;
         return true;
     }
-    if (same_surface(source_depth(at + across, rt_size, full_size), here, max_depth_step)) {
+    if (same_surface(source_depth(scene_depth, at + across, rt_size, full_size), here, max_depth_step)) {
         reach = 1.0;
         return true;
     }
@@ -249,7 +244,7 @@ vec2 silhouette_reach(ivec2 source, ivec2 across, ivec2 along, float depth, ivec
 bool hides_reflecting(vec4 self, vec4 neighbour, vec2 ndc_xy) {
     if (neighbour.w < 0.5 || neighbour.z >= self.z) return false;  // reversed-Z: farther is smaller
     vec4 ndc_point = vec4(ndc_xy, neighbour.z, 1.0);
-    return height_above_plane(ndc_point) > min_height_per_distance / dot(relative_w_from_ndc, ndc_point);
+    return off_the_plane(ndc_point, height_above_plane(ndc_point));
 }
 #endif
 
@@ -288,7 +283,7 @@ bool mirror_footprint(ivec2 source, ivec2 rt_size, out float height, out vec2 c0
     // At or under the plane no mirror shows it; a hair above it (a small fraction of a texel's
     // footprint there: geometry lying in the plane, lifted by depth error), it would only
     // reflect onto itself (project.py).
-    if (height <= min_height_per_distance / dot(relative_w_from_ndc, ndc_point)) return false;
+    if (!off_the_plane(ndc_point, height)) return false;
     vec4 clip = mirror_clip_from_ndc * ndc_point;
     if (clip.w <= 0.0) return false;
     vec2 centre = stretched_target(clip, height, rt_size);

@@ -27,20 +27,12 @@ uniform mat4 mirror_clip_from_ndc;  // its own inverse: the mirror is an involut
 uniform float max_depth_step;       // sspr_mirror.glsl's: neighbouring samples on one surface
 uniform bool read_surface;          // false under an LR stretch, or where nothing was projected (resolve.py)
 
-// The homogeneous NDC point an RT texel's source samples (w = 0 off the RT or on the background).
-vec4 sample_point(ivec2 rt_texel, ivec2 full_size) {
-    if (any(lessThan(rt_texel, ivec2(0))) || any(greaterThanEqual(rt_texel, rt_size))) return vec4(0.0);
-    ivec2 sampled = sampled_texel(rt_texel, rt_size, full_size);
-    float depth = texelFetch(scene_depth, sampled, 0).r;
-    return is_background(depth) ? vec4(0.0) : ndc_from_depth((vec2(sampled) + 0.5) / vec2(full_size), depth);
-}
-
 // The neighbour a step along `axis` on the source's surface, or the one a step back.
 vec4 surface_neighbour(ivec2 source, ivec2 axis, vec4 self, ivec2 full_size, out bool found) {
-    vec4 ahead = sample_point(source + axis, full_size);
+    vec4 ahead = source_point(scene_depth, source + axis, rt_size, full_size);
     found = ahead.w > 0.0 && same_surface(ahead.z, self.z, max_depth_step);
     if (found) return ahead;
-    vec4 back = sample_point(source - axis, full_size);
+    vec4 back = source_point(scene_depth, source - axis, rt_size, full_size);
     found = back.w > 0.0 && same_surface(back.z, self.z, max_depth_step);
     return back;
 }
@@ -51,7 +43,7 @@ vec4 surface_neighbour(ivec2 source, ivec2 axis, vec4 self, ivec2 full_size, out
 // a texel of the source's, or the main view shows another surface there.
 bool surface_point(ivec2 texel, ivec2 source, ivec2 full_size, out vec2 uv) {
     uv = vec2(0.0);
-    vec4 self = sample_point(source, full_size);
+    vec4 self = source_point(scene_depth, source, rt_size, full_size);
     bool along_x, along_y;
     vec4 x_neighbour = surface_neighbour(source, ivec2(1, 0), self, full_size, along_x);
     vec4 y_neighbour = surface_neighbour(source, ivec2(0, 1), self, full_size, along_y);

@@ -44,13 +44,10 @@ void main() {
         uint winner = shown_winner(texel);
         bool seen = winner != EMPTY_HASH;
         if (seen) {
-            ivec2 full_size = textureSize(scene_depth, 0);
-            ivec2 full_texel = sampled_texel(winner_source(winner), rt_size, full_size);
-            vec4 point = ndc_from_depth((vec2(full_texel) + 0.5) / vec2(full_size),
-                                        texelFetch(scene_depth, full_texel, 0).r);
+            vec4 point = source_point(scene_depth, winner_source(winner), rt_size, textureSize(scene_depth, 0));
             vec4 now = mirror_clip_from_ndc * point;
             vec4 before = history_clip_from_ndc * point;
-            seen = now.w > 0.0 && before.w > 0.0;
+            seen = point.w > 0.0 && now.w > 0.0 && before.w > 0.0;
             motion = (before.xy / before.w - now.xy / now.w) * 0.5;
         }
         vec2 uv = centre + motion;

@@ -20,7 +20,7 @@ from ..compute import ShaderVariants, dispatch
 from ..targets import FrameTargets
 from .targets import SSPRTargets
 
-# How many texels a hole looks for a filled one (glsl/sspr_resolve.comp). Two hold the sliver an RT
+# How many texels a hole looks for a filled one (glsl/sspr_winner.glsl). Two hold the sliver an RT
 # coarser than the screen leaves between an object and its reflection; the gap to the ceiling and
 # the holes came out the same with four (docs/design.md).
 HOLE_MARCH = 2
