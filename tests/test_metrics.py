@@ -10,6 +10,7 @@ from scipy import ndimage
 from sspr_gl.frame import Renderer
 from sspr_gl.scene import load_scene
 from sspr_gl.tools import metrics
+from sspr_gl.tools.hardcases import box_table
 
 
 def test_rmse_and_psnr_are_exact():
@@ -75,13 +76,7 @@ AVAILABILITY_SCENE = """
     direction = [0.0, -1.0, -0.5]
     [floor]
     extent = [20.0, 20.0]
-""" + "".join(f"""
-    [[objects]]
-    name = "{name}"
-    shape = "box"
-    size = [{size[0]}, {size[1]}, {size[2]}]
-    position = [{centre[0]}, {centre[1]}, {centre[2]}]
-""" for name, (centre, size) in BOXES.items())
+""" + "".join(box_table(name, size, centre) for name, (centre, size) in BOXES.items())
 
 
 def first_box_hit(origin, direction):

@@ -27,6 +27,19 @@ from .report import markdown_table, table_number
 
 OUTPUTS = (report.REPORT, report.RECORD)
 
+def box_table(name: str, size, position, color=None, rotation=None) -> str:
+    """One box of a scene file, its [[objects]] table as a user writes it."""
+    def vector(values) -> str:
+        return "[" + ", ".join(repr(float(value)) for value in values) + "]"
+    lines = ["[[objects]]", f'name = "{name}"', 'shape = "box"', f"size = {vector(size)}",
+             f"position = {vector(position)}"]
+    if rotation is not None:
+        lines.append(f"rotation = {vector(rotation)}")
+    if color is not None:
+        lines.append(f"color = {vector(color)}")
+    return "\n".join(lines) + "\n"
+
+
 BOX_AND_WALL = """
 background = [0.05, 0.05, 0.07]
 [camera]
@@ -39,18 +52,6 @@ direction = [-0.3, -1.0, -0.5]
 [floor]
 height = {y}
 extent = [40.0, 40.0]
-[[objects]]
-name = "box"
-shape = "box"
-size = [1.0, 1.0, 1.0]
-position = [0.0, {box_y}, 0.0]
-color = [0.9, 0.15, 0.1]
-[[objects]]
-name = "wall"
-shape = "box"
-size = [4.0, 3.0, 0.2]
-position = [0.0, {wall_y}, -1.5]
-color = [0.1, 0.2, 0.9]
 """
 
 # A box 1000 units tall, 10^4 units away, seen with the near plane at 0.01.
@@ -64,13 +65,7 @@ far = 100000.0
 direction = [-0.3, -1.0, -0.5]
 [floor]
 extent = [40000.0, 40000.0]
-[[objects]]
-name = "tower"
-shape = "box"
-size = [2000.0, 1000.0, 500.0]
-position = [0.0, 500.0, -10000.0]
-color = [0.85, 0.6, 0.2]
-"""
+""" + box_table("tower", (2000.0, 1000.0, 500.0), (0.0, 500.0, -10000.0), (0.85, 0.6, 0.2))
 
 # A ground slab whose top face lies in the plane (as in a scanned or modelled scene that brings its
 # own ground) under boxes floating 0.3 above it: every source that wins a texel must be a box.
@@ -85,19 +80,9 @@ far = 600.0
 direction = [0.3, -1.0, -0.5]
 [floor]
 extent = [400.0, 400.0]
-[[objects]]
-name = "ground"
-shape = "box"
-size = [400.0, 1.0, 400.0]
-position = [0.0, -0.5, 0.0]
-color = [0.1, 0.8, 0.2]
-""" + "".join(f"""[[objects]]
-name = "box_{index}"
-shape = "box"
-size = [1.0, 1.0, 1.0]
-position = [{-12.0 + 6.0 * (index % 5)}, 0.8, {4.0 - 15.3 * (index // 5)}]
-color = [0.8, 0.3, 0.2]
-""" for index in range(12))
+""" + box_table("ground", (400.0, 1.0, 400.0), (0.0, -0.5, 0.0), (0.1, 0.8, 0.2)) + "".join(
+    box_table(f"box_{index}", (1.0, 1.0, 1.0), (-12.0 + 6.0 * (index % 5), 0.8, 4.0 - 15.3 * (index // 5)),
+              (0.8, 0.3, 0.2)) for index in range(12))
 GROUND_CLEARANCE = 0.3  # of the boxes above the ground's top face
 
 # Four tall thin columns leaning 5 degrees either way before a wall: their sides are long
@@ -111,24 +96,15 @@ target = [0.0, 0.3, 0.0]
 direction = [-0.3, -1.0, -0.5]
 [floor]
 extent = [40.0, 40.0]
-""" + "".join(f"""[[objects]]
-name = "column_{index}"
-shape = "box"
-size = [0.25, 3.0, 0.25]
-position = [{-1.5 + index}, 1.5, 0.0]
-rotation = [0.0, 30.0, {5.0 if index % 2 else -5.0}]
-color = [0.85, 0.2, 0.15]
-""" for index in range(4)) + """[[objects]]
-name = "wall"
-shape = "box"
-size = [8.0, 4.0, 0.2]
-position = [0.0, 2.0, -2.0]
-color = [0.7, 0.7, 0.65]
-"""
+""" + "".join(box_table(f"column_{index}", (0.25, 3.0, 0.25), (-1.5 + index, 1.5, 0.0), (0.85, 0.2, 0.15),
+                        rotation=(0.0, 30.0, 5.0 if index % 2 else -5.0)) for index in range(4)) \
+    + box_table("wall", (8.0, 4.0, 0.2), (0.0, 2.0, -2.0), (0.7, 0.7, 0.65))
 
 
 def box_and_wall(y: float = 0.0, near: float = 0.1, far: float = 100.0, box_y: float = 0.5) -> str:
-    return BOX_AND_WALL.format(y=y, box_y=y + box_y, wall_y=y + 1.5, near=near, far=far)
+    return (BOX_AND_WALL.format(y=y, near=near, far=far)
+            + box_table("box", (1.0, 1.0, 1.0), (0.0, y + box_y, 0.0), (0.9, 0.15, 0.1))
+            + box_table("wall", (4.0, 3.0, 0.2), (0.0, y + 1.5, -1.5), (0.1, 0.2, 0.9)))
 
 
 def rolled(degrees: float, position=(0.0, 1.6, 4.0), target=(0.0, 0.3, 0.0)) -> Camera:
