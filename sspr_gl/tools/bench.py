@@ -209,15 +209,19 @@ def _nothing_hidden(ctx, plan: Plan, configs, rows: list, step) -> None:
 
 def _motion(ctx, plan: Plan, rows: list, step) -> None:
     """Flicker and error of each motion setting along every camera path (tools/motion.py), and
-    its cost at the same size."""
+    its cost at the same size. The reference along each path is drawn once for all settings (the
+    planar method ignores what they change)."""
     for scene_name in plan.scenes:
         renderer = Renderer(ctx, load_scene(scene_name))
+        truth_params = renderer.scene.params.replace(method="planar")
+        truths = {path: motion.PathTruth.of(renderer, plan.motion_size, truth_params, path, plan.motion_frames)
+                  for path in motion.PATHS}
         for config in MOTION_CONFIGS:
             step(f"{scene_name} motion {config['label']}")
             params = renderer.scene.params.replace(method=config["method"], **config["settings"])
             times = time_frames(renderer, plan.motion_size, params, plan.warmup, plan.runs)
-            for path in motion.PATHS:
-                measured = motion.measure(renderer, plan.motion_size, params, path, plan.motion_frames)
+            for path, truth in truths.items():
+                measured = motion.measure(renderer, plan.motion_size, params, path, plan.motion_frames, truth=truth)
                 rows.append({"scene": scene_name, "size": list(plan.motion_size), **config, **measured,
                              "reflection_ms": times["reflection_ms"], "passes_ms": times["passes_ms"]})
 

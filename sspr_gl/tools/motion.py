@@ -73,22 +73,45 @@ def cut_frames(path: str, frames: int) -> set[int]:
     return {frames // 2} if path == "cut" else set()
 
 
+@dataclasses.dataclass(frozen=True)
+class PathTruth:
+    """The planar reference along one path: what every method's frames there are measured
+    against, drawn once for as many methods and settings as share its parameters."""
+    path: str
+    cameras: list[Camera]
+    finals: list[np.ndarray]  # the reference's final image per frame
+    floors: list[np.ndarray]  # the floor's pixels per frame
+
+    @classmethod
+    def of(cls, renderer: Renderer, size: tuple[int, int], truth_params: Params, path: str, frames: int,
+           camera: Camera | None = None) -> PathTruth:
+        """The reference along `path` from `camera` (the scene's by default), drawn with
+        `truth_params` (the planar method, and the floor look the methods are measured with)."""
+        cameras = PATHS[path](camera or renderer.scene.camera, frames)
+        finals, floors = [], []
+        for view_camera in cameras:
+            reference = renderer.render(size, truth_params, view_camera, dump=True)
+            finals.append(reference.final)
+            floors.append(metrics.floor_mask(reference.buffers["depth"], reference.view.clip_from_world,
+                                             renderer.scene.floor))
+        return cls(path, cameras, finals, floors)
+
+
 def measure(renderer: Renderer, size: tuple[int, int], params: Params, path: str, frames: int,
-            camera: Camera | None = None, truth_params: Params | None = None) -> dict:
+            camera: Camera | None = None, truth_params: Params | None = None, truth: PathTruth | None = None) -> dict:
     """A method's flicker and error along one path from `camera` (the scene's by default),
     against the planar reference drawn with `truth_params` (by default `params` with the planar
-    method). The method's own state (a history) starts fresh."""
-    cameras = PATHS[path](camera or renderer.scene.camera, frames)
+    method), or against `truth` where it was drawn already (PathTruth.of with the same path,
+    frames and camera). The method's own state (a history) starts fresh."""
+    truth = truth or PathTruth.of(renderer, size, truth_params or params.replace(method="planar"), path, frames,
+                                  camera)
     renderer.method(params.method).reset_history()  # a history from an earlier path must not leak into this one
-    truth_params = truth_params or params.replace(method="planar")
-    floor = renderer.scene.floor
     errors, rmse, changes = [], [], []
-    for index, view_camera in enumerate(cameras):
+    for index, (view_camera, reference, mask) in enumerate(zip(truth.cameras, truth.finals, truth.floors,
+                                                               strict=True)):
         frame = renderer.render(size, params, view_camera)
-        reference = renderer.render(size, truth_params, view_camera, dump=True)
-        mask = metrics.floor_mask(reference.buffers["depth"], reference.view.clip_from_world, floor)
-        error = frame.final[..., :3].astype(np.float64) - reference.final[..., :3]
-        rmse.append(metrics.rmse_psnr(frame.final, reference.final, mask)[0] or 0.0)
+        error = frame.final[..., :3].astype(np.float64) - reference[..., :3]
+        rmse.append(metrics.rmse_psnr(frame.final, reference, mask)[0] or 0.0)
         if errors and index not in cut_frames(path, frames):
             previous_error, previous_mask = errors[-1]
             both = mask & previous_mask

@@ -24,8 +24,9 @@ reflection is wrong, and moving the plane only where SSPR's own errors call for 
 
 What is cached and what is drawn per trial. The truth, the floor mask and the scene pass's depth
 depend on the camera and the scene's starting parameters only, so they are rendered once per camera
-(the planar method ignores the SSPR-only parameters). Each trial renders its own frame per
-camera: every searched parameter changes the reflection or the floor pass.
+(the planar method ignores the SSPR-only parameters), and so is the reference along the flicker's
+dolly. Each trial renders its own frame per camera: every searched parameter changes the reflection
+or the floor pass.
 
 The cost. The reflection's per-frame time depends on the discrete choices (rt_scale and the other
 "choice" parameters) and hardly on the continuous ones (uniforms of the same dispatches), so it is
@@ -187,6 +188,7 @@ class TuningCamera:
     start: Params
     camera: Camera
     truth: metrics.Truth   # the planar reference, the ceiling and the masks (the floor: what the error is over)
+    dolly: motion.PathTruth | None = None  # the reference along the flicker's dolly, with a flicker weight
 
 
 def start_and_default(scenes: list[Scene], assignments: list[str], search, cwd: Path) -> tuple[dict, dict]:
@@ -215,7 +217,10 @@ class Objective:
                 if not truth.floor.any():
                     raise UserError(f"{scene_name(tuned.scene.path)}: camera {index} (position {camera.position}) "
                                     "sees no floor")
-                self.views.append(TuningCamera(scene_name(tuned.scene.path), renderer, tuned.start, camera, truth))
+                dolly = (motion.PathTruth.of(renderer, size, truth_params(tuned.start), "dolly", FLICKER_FRAMES, camera)
+                         if flicker_weight else None)
+                self.views.append(TuningCamera(scene_name(tuned.scene.path), renderer, tuned.start, camera, truth,
+                                               dolly))
         self.costs: dict[tuple, list[float]] = {}  # choice values -> reflection ms per camera
         self.scene_pass_ms: float | None = None
         self.budget_ms: float | None = None
@@ -277,7 +282,7 @@ class Objective:
         if not self.flicker_weight:
             return []
         return [motion.measure(view.renderer, self.size, view.start.replace(**values), "dolly", FLICKER_FRAMES,
-                               view.camera, truth_params(view.start))["flicker"] for view in self.views]
+                               truth=view.dolly)["flicker"] for view in self.views]
 
     def score(self, errors: list[float], flickers: list[float]) -> float:
         """The objective: the mean error, plus the weighted mean flicker."""
