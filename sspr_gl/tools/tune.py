@@ -212,12 +212,13 @@ class Objective:
         self.views = []
         for tuned in scenes:
             renderer = Renderer(ctx, tuned.scene)
+            reference = truth_params(tuned.start)
             for index, camera in enumerate(tuned.cameras):
-                truth = metrics.Truth.of(renderer, size, truth_params(tuned.start), camera)
+                truth = metrics.Truth.of(renderer, size, reference, camera)
                 if not truth.floor.any():
                     raise UserError(f"{scene_name(tuned.scene.path)}: camera {index} (position {camera.position}) "
                                     "sees no floor")
-                dolly = (motion.PathTruth.of(renderer, size, truth_params(tuned.start), "dolly", FLICKER_FRAMES, camera)
+                dolly = (motion.PathTruth.of(renderer, size, reference, "dolly", FLICKER_FRAMES, camera)
                          if flicker_weight else None)
                 self.views.append(TuningCamera(scene_name(tuned.scene.path), renderer, tuned.start, camera, truth,
                                                dolly))
