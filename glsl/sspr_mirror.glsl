@@ -15,7 +15,8 @@
 // corner (so neighbouring quadrilaterals share their corners and tile the surface's image without
 // gap or overlap, however perspective stretches it); at a silhouette or a crease, extrapolated
 // from the source's own image along the sides where the surface continues, or along the mapping
-// of a flat, camera-facing patch where it continues on neither. Reading the colour of
+// of a flat, camera-facing patch where it continues on neither. Of a quadrilateral the mirror's
+// own silhouette folds, the part that faces the mirror covers (keep_facing_part). Reading the colour of
 // the covering source is then reading the main image where the exact inverse mapping lands, to the
 // texel: what the metrics' ceiling does.
 //
@@ -254,6 +255,27 @@ float side_reach(vec4 self, vec4 neighbour) {
     return neighbour.w > 0.5 && neighbour.z > self.z ? BEHIND_REACH : HALF_WAY;
 }
 
+// A surface turned away from the mirror (or edge-on to it) is behind what the mirror shows, so
+// only a quadrilateral that faces it (negative area, as in every triangle of its corners) covers
+// texels. One the mirror's own silhouette of a curved surface runs through (the fold, where the
+// surface turns away) is folded: part of it faces the mirror and reaches the silhouette, part
+// does not. It keeps the triangle of its corners that faces the mirror most, as a quadrilateral
+// with one corner twice: culled whole, it leaves empty the texels between the last quadrilateral
+// that faces the mirror and the silhouette, which the main view saw. False where no triangle
+// faces it.
+bool keep_facing_part(inout vec2 c0, inout vec2 c1, inout vec2 c2, inout vec2 c3) {
+    float a012 = cross2(c1 - c0, c2 - c0), a023 = cross2(c2 - c0, c3 - c0);
+    float a013 = cross2(c1 - c0, c3 - c0), a123 = cross2(c2 - c1, c3 - c1);
+    if (max(max(a012, a023), max(a013, a123)) < 0.0) return true;
+    float most = min(min(a012, a023), min(a013, a123));
+    if (most >= 0.0) return false;
+    if (most == a012) c3 = c2;
+    else if (most == a023) c1 = c0;
+    else if (most == a013) c2 = c3;
+    else c0 = c1;
+    return true;
+}
+
 // False where the source reflects nothing: background, at or under the plane, an image behind the
 // camera, turned away from the mirror, or off the screen. Else its height and the corners of the
 // quadrilateral it covers, in target texels, in the order (-,-), (+,-), (+,+), (-,+) of source x
@@ -390,8 +412,7 @@ bool mirror_footprint(ivec2 source, ivec2 rt_size, out float height, out vec2 c0
         if (!shared2) c2 = centre + right.y * step_x + up.y * step_y;
         if (!shared3) c3 = centre - left.y * step_x + up.x * step_y;
     }
-    // A surface turned away from the mirror (or edge-on to it) is behind what the mirror shows.
-    if (signed_area(c0, c1, c2, c3) >= 0.0) return false;
+    if (!keep_facing_part(c0, c1, c2, c3)) return false;
     vec2 lowest = min(min(c0, c1), min(c2, c3)), highest = max(max(c0, c1), max(c2, c3));
     return all(lessThan(lowest, vec2(rt_size))) && all(greaterThan(highest, vec2(0.0)));
 }

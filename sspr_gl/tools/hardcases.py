@@ -27,17 +27,25 @@ from .report import markdown_table, table_number
 
 OUTPUTS = (report.REPORT, report.RECORD)
 
+def _vector(values) -> str:
+    return "[" + ", ".join(repr(float(value)) for value in values) + "]"
+
+
 def box_table(name: str, size, position, color=None, rotation=None) -> str:
     """One box of a scene file, its [[objects]] table as a user writes it."""
-    def vector(values) -> str:
-        return "[" + ", ".join(repr(float(value)) for value in values) + "]"
-    lines = ["[[objects]]", f'name = "{name}"', 'shape = "box"', f"size = {vector(size)}",
-             f"position = {vector(position)}"]
+    lines = ["[[objects]]", f'name = "{name}"', 'shape = "box"', f"size = {_vector(size)}",
+             f"position = {_vector(position)}"]
     if rotation is not None:
-        lines.append(f"rotation = {vector(rotation)}")
+        lines.append(f"rotation = {_vector(rotation)}")
     if color is not None:
-        lines.append(f"color = {vector(color)}")
+        lines.append(f"color = {_vector(color)}")
     return "\n".join(lines) + "\n"
+
+
+def sphere_table(name: str, radius: float, position, color) -> str:
+    """One finely tessellated sphere of a scene file, its [[objects]] table."""
+    return "\n".join(["[[objects]]", f'name = "{name}"', 'shape = "sphere"', f"radius = {float(radius)!r}",
+                      "subdivisions = 5", f"position = {_vector(position)}", f"color = {_vector(color)}"]) + "\n"
 
 
 BOX_AND_WALL = """
@@ -99,6 +107,21 @@ extent = [40.0, 40.0]
 """ + "".join(box_table(f"column_{index}", (0.25, 3.0, 0.25), (-1.5 + index, 1.5, 0.0), (0.85, 0.2, 0.15),
                         rotation=(0.0, 30.0, 5.0 if index % 2 else -5.0)) for index in range(4)) \
     + box_table("wall", (8.0, 4.0, 0.2), (0.0, 2.0, -2.0), (0.7, 0.7, 0.65))
+
+# Twelve balls in three rows, the farther rows raised, seen from the side and above: the mirror
+# looks up at them, and its own silhouette of each (where the surface turns away from it) runs
+# through source texels the main view saw.
+BALLS = """
+background = [0.05, 0.07, 0.05]
+[camera]
+position = [-3.0, 2.2, 7.0]
+target = [0.0, 0.5, 0.0]
+[light]
+direction = [-0.3, -1.0, -0.5]
+[floor]
+extent = [40.0, 40.0]
+""" + "".join(sphere_table(f"ball_{column}_{row}", 0.6, (-3.0 + 2.0 * column, 0.6 + 0.3 * row, -1.5 * row),
+                           (0.3 + 0.2 * column, 0.5, 0.8 - 0.2 * row)) for column in range(4) for row in range(3))
 
 
 def box_and_wall(y: float = 0.0, near: float = 0.1, far: float = 100.0, box_y: float = 0.5) -> str:
@@ -171,6 +194,8 @@ CASES = [
     Case("LR stretch off", box_and_wall(), params={"lr_stretch_intensity": 0.0}, why="the stretch's low extreme"),
     Case("slanted columns before a wall", SLANTED_COLUMNS, params=dict(metrics.NOTHING_HIDDEN),
          why="long silhouettes over a reflecting surface, stretched by the mirror: the edge between samples"),
+    Case("balls: the mirror's own silhouettes", BALLS, params=dict(metrics.NOTHING_HIDDEN),
+         why="a curved surface turns away from the mirror inside a source texel: the texel's image is folded"),
     Case("LR stretch strongest", box_and_wall(), params={"lr_stretch_threshold": 0.0, "lr_stretch_intensity": 8.0},
          why="the stretch's high extreme: it smears"),
 ]
