@@ -47,6 +47,10 @@ uniform float camera_forward_y;
 uniform float lr_stretch_threshold;
 uniform float lr_stretch_intensity;
 uniform float min_height_per_distance;  // sources lower than this times their view depth are on the plane
+// How far the target's texel grid is moved from the RT's, in target texels: a jittered frame of a
+// temporal history moves it with its samples (temporal.py), so that each texel shows the point
+// its sources sampled; 0 otherwise.
+uniform vec2 target_shift;
 
 // Two neighbouring sources lie on one continuous surface when both are geometry, their depths
 // (reversed-Z: affine in screen space on a plane, and its relative step that of the distance)
@@ -74,7 +78,7 @@ vec2 stretched_target(vec4 clip, float height, ivec2 rt_size) {
         float beyond_threshold = clamp(abs(ndc.x) - lr_stretch_threshold, 0.0, 1.0);
         ndc.x *= 1.0 + max(height, 0.0) * max(-camera_forward_y, 0.0) * beyond_threshold * lr_stretch_intensity;
     }
-    return (ndc * 0.5 + 0.5) * vec2(rt_size);
+    return (ndc * 0.5 + 0.5) * vec2(rt_size) - target_shift;
 }
 
 float height_above_plane(vec4 ndc_point) {

@@ -26,6 +26,7 @@ layout(binding = TEXTURE_SCENE_DEPTH) uniform sampler2D scene_depth;  // full si
 uniform mat4 mirror_clip_from_ndc;  // its own inverse: the mirror is an involution (view.py)
 uniform float max_depth_step;       // sspr_mirror.glsl's: neighbouring samples on one surface
 uniform bool read_surface;          // false under an LR stretch, or where nothing was projected (resolve.py)
+uniform vec2 target_shift;          // sspr_mirror.glsl's: where the texel's centre is on the screen
 
 // The neighbour a step along `axis` on the source's surface, or the one a step back.
 vec4 surface_neighbour(ivec2 source, ivec2 axis, vec4 self, ivec2 full_size, out bool found) {
@@ -51,7 +52,7 @@ bool surface_point(ivec2 texel, ivec2 source, ivec2 full_size, out vec2 uv) {
     vec3 normal = cross(x_neighbour.xyz - self.xyz, y_neighbour.xyz - self.xyz);
     vec4 plane = vec4(normal, -dot(normal, self.xyz));
     // The ray's points, as main-view homogeneous NDC: the target's NDC (x, y, z) through the mirror.
-    vec2 ndc = (vec2(texel) + 0.5) / vec2(rt_size) * 2.0 - 1.0;
+    vec2 ndc = (vec2(texel) + 0.5 + target_shift) / vec2(rt_size) * 2.0 - 1.0;
     vec4 far_end = mirror_clip_from_ndc * vec4(ndc, 0.0, 1.0);
     vec4 along = mirror_clip_from_ndc[2];
     float rate = dot(plane, along);

@@ -1,25 +1,37 @@
 #version 430
-// SSPR temporal history: blend this frame's reflection with the last frame's, reprojected.
+// SSPR temporal history: blend this frame's reflection with the last frame's blend, reprojected,
+// per pixel of the history: the RT's texels, or with temporal_upsampling the screen's pixels.
 //
 // What a reflection texel shows is a point of the mirrored scene: the mirror image of its source,
 // whose position the source's depth gives. For static geometry a planar mirror makes the
 // reprojection exact: the same image, seen from the last frame's camera in the last frame's
 // mirror, was at the last frame's screen position of that point. The history is read there (a
-// motion vector added to the texel's centre, so that a still camera reads texel centres and blurs
-// nothing) and clamped to the box of this texel and its four neighbours in this frame, as temporal anti-aliasing
-// does: whatever the history shows that this frame has nowhere near (a disocclusion, a moved
-// object, a change of light) is cut back to what is here. Texels that show nothing, or whose
-// point the last frame did not see on its screen, take this frame alone. (A Catmull-Rom read of
-// the history and a 3x3 box were measured too: a little less error on a fast pan, for twice the
-// cost of the pass on llvmpipe, where every texture read counts; docs/design.md.)
+// motion vector added to the pixel's centre, so that a still camera reads pixel centres and blurs
+// nothing) and clamped to the box of this frame's RT texel under the pixel and its four
+// neighbours, as temporal anti-aliasing does: whatever the history shows that this frame has
+// nowhere near (a disocclusion, a moved object, a change of light) is cut back to what is here.
+// Pixels that show nothing, or whose point the last frame did not see on its screen, take this
+// frame alone. The blend is a running mean of the frames a pixel gathered, up to w / (1 - w) of
+// them, then an exponential blend of weight w (temporal_history).
+//
+// Upsampling. An RT coarser than the screen holds one sample per block of pixels, on a grid fixed
+// to the screen: as the camera moves, the reflected content slides under it and every upsampled
+// frame differs from the last (the shimmer of a low RT scale). A history at the RT's size is read
+// bilinearly each frame at a motion of a fraction of a texel, which blurs it; at the screen's size
+// it keeps what it gathered between the samples. There each pixel counts a frame as much as an RT
+// texel's centre lies near it (SAMPLE_SPREAD): as the samples move over the content (with the
+// camera, or with temporal_jitter, which moves the RT's grid with them), the pixels gather what
+// one frame only interpolates.
 layout(local_size_x = GROUP_SIZE, local_size_y = GROUP_SIZE) in;
 #include "screen.glsl"
 #include "sspr_winner.glsl"
 
 layout(binding = TEXTURE_REFLECTION) uniform sampler2D current;     // RT size: Resolve's output
-layout(binding = TEXTURE_HISTORY) uniform sampler2D history;        // RT size: the last frame's blend, bilinear
+layout(binding = TEXTURE_HISTORY) uniform sampler2D history;        // history size: the last frame's blend, bilinear
 layout(binding = TEXTURE_SCENE_DEPTH) uniform sampler2D scene_depth; // full size
-layout(rgba16f, binding = IMAGE_OUTPUT) uniform writeonly image2D blended;
+layout(binding = TEXTURE_HISTORY_SAMPLES) uniform sampler2D history_samples;  // history size, bilinear
+layout(rgba16f, binding = IMAGE_OUTPUT) uniform writeonly image2D blended;  // history size
+layout(r16f, binding = IMAGE_OUTPUT_THIRD) uniform writeonly image2D blended_samples;  // history size
 #if RECORD_REJECTION
 // How much of the history the clamp cut away (RGBA distance); 1 where something shows and there
 // was no history to use, 0 where nothing shows.
@@ -28,23 +40,42 @@ layout(r8, binding = IMAGE_OUTPUT_EXTRA) uniform writeonly image2D rejection;
 uniform mat4 mirror_clip_from_ndc;   // this frame's image of a source (view.py)
 uniform mat4 history_clip_from_ndc;  // the same point's image in the last frame (view.py)
 uniform float history_weight;        // temporal_history, 0 where the history is not usable
+uniform float most_samples;          // the most samples' worth a pixel's history keeps: w / (1 - w)
 uniform float history_doubt;         // the difference from this frame at which the history is dropped
+// How this frame's share falls with the distance, in pixels, from the pixel to the nearest RT
+// sample (temporal.py): exp(-(distance / sample_spread)^2), full at the sample.
+uniform float sample_spread;
+uniform vec2 target_shift;           // sspr_mirror.glsl's: how far the RT's grid is moved
+const float LEAST_NEARNESS = 1e-3;  // so that a pixel's weights never all vanish
 
 void main() {
-    ivec2 texel = ivec2(gl_GlobalInvocationID.xy);
-    if (any(greaterThanEqual(texel, rt_size))) return;
-    vec4 here = texelFetch(current, texel, 0);
+    ivec2 pixel = ivec2(gl_GlobalInvocationID.xy);
+    ivec2 history_size = imageSize(blended);  // the screen's, or the RT's (temporal.py)
+    if (any(greaterThanEqual(pixel, history_size))) return;
+    ivec2 full_size = textureSize(scene_depth, 0);
+    // Where the pixel's centre lies on the RT's texel grid, moved with the frame's samples
+    // (sspr_mirror.glsl's target_shift), the texel nearest it and how far, in screen pixels, that
+    // texel's centre is.
+    vec2 scale = vec2(history_size) / vec2(rt_size);
+    vec2 on_grid = (vec2(pixel) + 0.5) / scale - target_shift;
+    ivec2 texel = clamp(ivec2(floor(on_grid)), ivec2(0), rt_size - 1);
+    vec2 from_sample = (on_grid - (vec2(texel) + 0.5)) * vec2(full_size) / vec2(rt_size);
+    // This frame at the pixel: the RT read bilinearly there (a pixel on a texel's centre reads
+    // that texel alone).
+    vec4 here = textureLod(current, on_grid / vec2(rt_size), 0.0);
     vec4 result = here;
+    float nearness = max(exp(-dot(from_sample, from_sample) / (sample_spread * sample_spread)), LEAST_NEARNESS);
+    float samples = nearness;
     float rejected = here.a > 0.0 ? 1.0 : 0.0;  // all of it where something shows and no history is used
 
     // Weight 0: no history to use (it may hold anything, NaN included), only to seed.
     if (history_weight > 0.0) {
-        vec2 centre = (vec2(texel) + 0.5) / vec2(rt_size);
-        vec2 motion = vec2(0.0);  // in uv, from this frame's image of what the texel shows to the last frame's
+        vec2 centre = (vec2(pixel) + 0.5) / vec2(history_size);
+        vec2 motion = vec2(0.0);  // in uv, from this frame's image of what the pixel shows to the last frame's
         uint winner = shown_winner(texel);
         bool seen = winner != EMPTY_HASH;
         if (seen) {
-            vec4 point = source_point(scene_depth, winner_source(winner), rt_size, textureSize(scene_depth, 0));
+            vec4 point = source_point(scene_depth, winner_source(winner), rt_size, full_size);
             vec4 now = mirror_clip_from_ndc * point;
             vec4 before = history_clip_from_ndc * point;
             seen = point.w > 0.0 && now.w > 0.0 && before.w > 0.0;
@@ -53,10 +84,10 @@ void main() {
         vec2 uv = centre + motion;
         if (seen && all(greaterThanEqual(uv, vec2(0.0))) && all(lessThanEqual(uv, vec2(1.0)))) {
             vec4 low = here, high = here;
-            for (int k = 0; k < 4; ++k) {
-                ivec2 step = k == 0 ? ivec2(1, 0) : k == 1 ? ivec2(-1, 0) : k == 2 ? ivec2(0, 1) : ivec2(0, -1);
+            for (int k = 0; k < 5; ++k) {
+                ivec2 step = k == 0 ? ivec2(0) : k == 1 ? ivec2(1, 0) : k == 2 ? ivec2(-1, 0) : k == 3 ? ivec2(0, 1) : ivec2(0, -1);
                 vec4 neighbour = texelFetch(current, clamp(texel + step, ivec2(0), rt_size - 1), 0);
-                // An empty neighbour (nothing reflected there) is nothing this texel could show:
+                // An empty neighbour (nothing reflected there) is nothing this pixel could show:
                 // it would let a history of nothing linger where an object's reflection arrives.
                 if (neighbour.a > 0.0) {
                     low = min(low, neighbour);
@@ -70,12 +101,20 @@ void main() {
             // down to not at all at a difference of history_doubt (temporal.py).
             vec4 difference = abs(kept - here);
             float doubt = max(max(difference.r, difference.g), max(difference.b, difference.a));
-            result = mix(here, kept, history_weight * clamp(1.0 - doubt / history_doubt, 0.0, 1.0));
+            float trust = clamp(1.0 - doubt / history_doubt, 0.0, 1.0);
+            // A running mean of the samples the pixel gathered, each as much as it is near, of
+            // at most most_samples of them (an exponential blend of weight history_weight after
+            // that), with the history's share cut down where it is doubted.
+            float past_samples = min(textureLod(history_samples, uv, 0.0).r, most_samples);
+            float share = trust * past_samples / (past_samples + nearness);
+            result = mix(here, kept, share);
+            samples = nearness / (1.0 - share);
             rejected = distance(past, kept);
         }
     }
-    imageStore(blended, texel, result);
+    imageStore(blended, pixel, result);
+    imageStore(blended_samples, pixel, vec4(samples));
 #if RECORD_REJECTION
-    imageStore(rejection, texel, vec4(rejected));
+    imageStore(rejection, pixel, vec4(rejected));
 #endif
 }

@@ -141,6 +141,13 @@ class Params:
         "With a temporal history at RT scale 2 and up: each frame samples the sources at another "
         "full-size texel of their RT texel's block, so the history averages the whole block.",
         choices=SWITCH)
+    temporal_upsampling: str = _param(
+        RENDER, "choice", "off",
+        "With a temporal history at RT scale 2 and up: keep it at the screen's size instead of the "
+        "RT's, each pixel taking a frame in proportion to how near an RT sample lies to it, so "
+        "that the history gathers detail between the samples as they move over the content "
+        "(temporal upsampling). Less flicker and error than a history at the RT's size, for a "
+        "pass over every pixel.", choices=SWITCH)
     encoding: str = _param(
         RENDER, "choice", "seed",
         "How Project picks the source nearest the plane where several land on one texel: seed (the "

@@ -53,7 +53,8 @@ def test_quick_bench_writes_report_results_and_plots(tmp_path):
     for row in sspr_rows:
         layers = 2 if row["settings"].get("encoding") == "exact" else 1
         texels = row["rt_size"][0] * row["rt_size"][1]
-        history = [texels * 8] * 2 if row["settings"].get("temporal_history") else []  # two half-float RGBA
+        # Two half-float RGBA, two half floats of samples (at RT size: the bench upsamples no history).
+        history = [texels * 8] * 2 + [texels * 2] * 2 if row["settings"].get("temporal_history") else []
         assert [m["bytes"] for m in row["memory"]["method"]] == [texels * 4 * layers, texels * 4, *history]
         assert sum(m["bytes"] for m in row["memory"]["frame"]) == 48 * 32 * 8
     [crossover] = data["crossover"]

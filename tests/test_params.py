@@ -19,7 +19,7 @@ def test_defaults_are_valid_and_documented():
     assert set(SPECS) == {"method", "ssr_max_steps", "ssr_stride", "ssr_thickness", "ssr_max_distance",
                           "follow_target", "follow_offset", "lr_stretch_threshold", "lr_stretch_intensity",
                           "fade_vertical", "fade_horizontal", "final_color", "rt_scale", "temporal_history",
-                          "temporal_jitter", "encoding", "color_read", "silhouette_search",
+                          "temporal_jitter", "temporal_upsampling", "encoding", "color_read", "silhouette_search",
                           "projection_buffer", "noise_texture",
                           "noise_intensity", "sspr_intensity"}
 

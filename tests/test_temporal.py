@@ -15,7 +15,7 @@ from sspr_gl.gl.memory import held_memory
 from sspr_gl.params import SPECS
 from sspr_gl.passes.sspr.resolve import CENTRES, ResolvePass
 from sspr_gl.passes.sspr.temporal import CUT_DEGREES, sample_offset
-from sspr_gl.scene.loader import load_scene_text
+from sspr_gl.scene.loader import load_scene, load_scene_text
 from sspr_gl.tools import motion
 
 SIZE = (160, 90)
@@ -73,16 +73,49 @@ def test_a_cut_a_resize_and_a_parameter_change_drop_the_history(renderer):
     assert sspr.history.frames == 2
 
 
-def test_the_history_holds_memory_only_while_it_is_on(renderer):
+HISTORY_TARGETS = {"targets.history", "targets.blended", "targets.history_samples", "targets.blended_samples"}
+
+
+@pytest.mark.parametrize("upsampling, history_size", [("off", (40, 23)), ("on", SIZE)])
+def test_the_history_holds_memory_only_while_it_is_on_at_its_own_size(renderer, upsampling, history_size):
     renderer.render(SIZE, renderer.scene.params)
     names = {row["name"] for row in held_memory(renderer.method("sspr"))}
     assert names == {"targets.projection", "targets.reflection"}
-    renderer.render(SIZE, with_history(renderer))
+    renderer.render(SIZE, with_history(renderer, rt_scale=4, temporal_upsampling=upsampling))
     rows = {row["name"]: row for row in held_memory(renderer.method("sspr"))}
-    assert {"targets.history", "targets.blended"} <= set(rows)
-    assert rows["targets.history"]["bytes"] == SIZE[0] * SIZE[1] * 8  # half-float RGBA
+    assert set(rows) >= HISTORY_TARGETS
+    pixels = history_size[0] * history_size[1]
+    assert rows["targets.history"]["bytes"] == pixels * 8  # half-float RGBA
+    assert rows["targets.history_samples"]["bytes"] == pixels * 2  # one half float
     renderer.render(SIZE, renderer.scene.params)
     assert {row["name"] for row in held_memory(renderer.method("sspr"))} == names
+
+
+def test_an_upsampling_history_of_a_still_camera_converges_to_the_frame_upsampled(renderer):
+    """At the screen's size the blend of a still camera's frames is its one frame read bilinearly
+    at each pixel: what the floor reads of the RT itself (without the floor's distortion, which
+    reads between the pixels)."""
+    params = with_history(renderer, rt_scale=4, temporal_upsampling="on", noise_intensity=0.0)
+    finals = [renderer.render(SIZE, params).final for _ in range(8)]
+    changes = [np.abs(b - a).max() for a, b in zip(finals, finals[1:], strict=False)]
+    assert changes[-1] == 0.0
+    # Half floats, then 8 bits: a value on a rounding edge may land one level of the final away.
+    np.testing.assert_allclose(finals[-1], finals[0], atol=1.001 / 255)
+
+
+def test_upsampling_flickers_less_than_a_history_at_the_rt_size(ctx):
+    """Along a dolly of the shipped default scene at RT scale 4, a history at the screen's size
+    keeps what a history at the RT's size blurs away each frame: less flicker (7 % less, measured
+    on llvmpipe), and no more error. (On a scene whose reflection barely flickers, the box of the
+    other tests, the two are within 2 %.)"""
+    renderer = Renderer(ctx, load_scene("default"))
+    size, frames = (320, 180), 10
+    truth = motion.PathTruth.of(renderer, size, renderer.scene.params.replace(method="planar"), "dolly", frames)
+    at = {upsampling: motion.measure(renderer, size, with_history(renderer, 0.8, rt_scale=4,
+                                                                  temporal_upsampling=upsampling),
+                                     "dolly", frames, truth=truth) for upsampling in ("off", "on")}
+    assert at["on"]["flicker"] < 0.97 * at["off"]["flicker"]
+    assert at["on"]["rmse_floor"] <= at["off"]["rmse_floor"]
 
 
 def test_a_moved_object_leaves_no_ghost_after_a_few_frames(renderer, ctx):
@@ -153,10 +186,12 @@ def test_frames_with_a_history_make_no_gpu_objects(renderer, ctx, monkeypatch):
 
 @settings(max_examples=15, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
 @given(weight=st.floats(0.0, SPECS["temporal_history"].high), rt_scale=st.sampled_from(SPECS["rt_scale"].choices),
-       jitter=st.sampled_from(SPECS["temporal_jitter"].choices), encoding=st.sampled_from(SPECS["encoding"].choices),
-       frames=st.integers(1, 5))
-def test_no_valid_history_setting_gives_nan(renderer, weight, rt_scale, jitter, encoding, frames):
-    params = with_history(renderer, weight, rt_scale=rt_scale, temporal_jitter=jitter, encoding=encoding)
+       jitter=st.sampled_from(SPECS["temporal_jitter"].choices),
+       upsampling=st.sampled_from(SPECS["temporal_upsampling"].choices),
+       encoding=st.sampled_from(SPECS["encoding"].choices), frames=st.integers(1, 5))
+def test_no_valid_history_setting_gives_nan(renderer, weight, rt_scale, jitter, upsampling, encoding, frames):
+    params = with_history(renderer, weight, rt_scale=rt_scale, temporal_jitter=jitter,
+                          temporal_upsampling=upsampling, encoding=encoding)
     for camera in motion.dolly(renderer.scene.camera, frames):
         # A size that is no multiple of the RT scale: the blocks at the edge are cut.
         frame = renderer.render((49, 31), params, camera)

@@ -20,12 +20,14 @@ class TextureUnit(IntEnum):
     SHOWN = 6          # what a viewer display mode shows ...
     SHOWN_OTHER = 7    # ... and what it compares it with
     UI = 8             # imgui's textures
+    HISTORY_SAMPLES = 9  # how many samples' worth each pixel of the SSPR's history holds
 
 
 class ImageUnit(IntEnum):
     PROJECTION = 0     # the SSPR projection buffer, as an r32ui image array
     OUTPUT = 1         # a compute pass's result image
     OUTPUT_EXTRA = 2   # a second result image of the same pass
+    OUTPUT_THIRD = 3   # a third
 
 
 class StorageBinding(IntEnum):

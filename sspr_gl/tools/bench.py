@@ -50,11 +50,12 @@ def setting(method: str, **settings) -> dict:
             "settings": settings}
 
 
-# The motion section's settings: SSPR at each RT scale without and with a history (and jitter),
+# The motion section's settings: SSPR at each RT scale without and with a history (and upsampling, jitter),
 # and one SSR setting to compare with (the one the issue that asked for the section measured).
 MOTION_CONFIGS = [setting("sspr", rt_scale=1), setting("sspr", rt_scale=2), setting("sspr", rt_scale=4),
                   setting("sspr", rt_scale=1, temporal_history=0.8), setting("sspr", rt_scale=2, temporal_history=0.8),
                   setting("sspr", rt_scale=4, temporal_history=0.8),
+                  setting("sspr", rt_scale=4, temporal_history=0.8, temporal_upsampling="on"),
                   setting("sspr", rt_scale=4, temporal_history=0.8, temporal_jitter="on"),
                   setting("ssr", rt_scale=2, ssr_stride=4.0)]
 MOTION_SIZE = (480, 270)

@@ -34,7 +34,7 @@ from .pick import PickPass
 from .project import ProjectPass, mirror_defines, mirror_uniforms
 from .resolve import ResolvePass
 from .targets import EMPTY_HASH, Layout, SSPRTargets, decode_exact_sources, decode_sources, rt_size
-from .temporal import History, TemporalPass
+from .temporal import History, TemporalPass, history_size
 
 __all__ = ["SSPR", "SSPRTargets", "decode_exact_sources", "decode_sources", "rt_size"]
 
@@ -61,7 +61,7 @@ class SSPR:
         size = rt_size(frame.size, params.rt_scale, params.encoding)
         keeps_history = params.temporal_history > 0.0
         layout = Layout(size, params.encoding, params.projection_buffer, full_size=size == frame.size,
-                        history=keeps_history)
+                        history=history_size(params, size, frame.size) if keeps_history else None)
         targets = remade(self.targets, layout, lambda layout: SSPRTargets(self.ctx, layout),
                          made_for=lambda targets: targets.layout)
         if targets is not self.targets:
@@ -77,7 +77,7 @@ class SSPR:
         uniforms = None
         if view.sees_mirror:
             defines = mirror_defines(params)
-            uniforms = mirror_uniforms(view, params, layout.size, sampling.offset)
+            uniforms = mirror_uniforms(view, params, layout.size, sampling)
             with timer.measure("sspr_project"):
                 self.project.run(frame, self.targets, defines, uniforms)
             if layout.encoding == "exact":

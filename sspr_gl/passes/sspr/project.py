@@ -15,6 +15,7 @@ from ...params import Params
 from ...view import FrameView
 from ..compute import ShaderVariants, dispatch
 from ..targets import FrameTargets
+from .resolve import CENTRES, Sampling
 from .targets import SSPRTargets
 
 # A source this close to the plane, in RT texel footprints at its distance, is taken to be on it:
@@ -37,8 +38,7 @@ def mirror_defines(params: Params) -> dict[str, int]:
     return {"SILHOUETTE_SEARCH": int(params.silhouette_search > 0)}
 
 
-def mirror_uniforms(view: FrameView, params: Params, rt_size: tuple[int, int],
-                    sample_offset: tuple[int, int] = (0, 0)) -> dict:
+def mirror_uniforms(view: FrameView, params: Params, rt_size: tuple[int, int], sampling: Sampling = CENTRES) -> dict:
     """What glsl/sspr_mirror.glsl reads: Project and Pick set the same."""
     footprint_per_distance = 2.0 / (view.clip_from_eye[1, 1] * rt_size[1])  # clip_from_eye[1, 1] = 1 / tan(fov / 2)
     return {
@@ -51,7 +51,8 @@ def mirror_uniforms(view: FrameView, params: Params, rt_size: tuple[int, int],
         "lr_stretch_intensity": params.lr_stretch_intensity,
         "min_height_per_distance": SELF_REFLECTION_FOOTPRINTS * footprint_per_distance,
         "max_depth_step": CONTINUITY_FOOTPRINTS * footprint_per_distance,
-        "sample_offset": sample_offset,
+        "sample_offset": sampling.offset,
+        "target_shift": sampling.target_shift(rt_size, view.size),
         **({"silhouette_search": params.silhouette_search} if params.silhouette_search > 0 else {}),
     }
 

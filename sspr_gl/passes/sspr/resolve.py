@@ -34,6 +34,11 @@ class Sampling:
     offset: tuple[int, int] = (0, 0)
     jittered: bool = False
 
+    def target_shift(self, rt_size: tuple[int, int], frame_size: tuple[int, int]) -> tuple[float, float]:
+        """How far the target's texel grid moves with the samples, in RT texels: each texel then
+        shows the point its sources sampled (glsl/sspr_mirror.glsl)."""
+        return tuple(offset * rt / full for offset, rt, full in zip(self.offset, rt_size, frame_size, strict=True))
+
 
 CENTRES = Sampling()  # a frame without jitter: every frame without a history
 
@@ -44,7 +49,8 @@ def surface_read_uniforms(params: Params, mirror: dict | None) -> dict:
     off the mirror's mapping the read inverts: a uniform, so that the stretch compiles nothing."""
     if mirror is None or params.lr_stretch_intensity > 0.0:
         return {"read_surface": False}
-    return {"read_surface": True, **{name: mirror[name] for name in ("mirror_clip_from_ndc", "max_depth_step")}}
+    return {"read_surface": True,
+            **{name: mirror[name] for name in ("mirror_clip_from_ndc", "max_depth_step", "target_shift")}}
 
 
 def winner_uniforms(view: FrameView) -> dict:

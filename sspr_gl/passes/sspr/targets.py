@@ -22,12 +22,13 @@ MAX_RT_SIDE = {"seed": 4096, "exact": 65536}
 class Layout:
     """What the SSPR's targets are for a frame: RT size (w, h), encoding and storage of the
     projection buffer, whether the RT is the full size (its sources are then neighbouring
-    full-size texels), and whether a temporal history is kept."""
+    full-size texels), and the size of the temporal history where one is kept (the frame's:
+    temporal.py)."""
     size: tuple[int, int]
     encoding: str  # params.ENCODINGS
     storage: str   # params.PROJECTION_BUFFERS
     full_size: bool = False
-    history: bool = False
+    history: tuple[int, int] | None = None
 
     @property
     def layers(self) -> int:
@@ -80,11 +81,14 @@ class SSPRTargets:
         else:
             self.projection = ctx.texture_array((width, height, layout.layers), 1, dtype="u4")  # r32ui
         self.reflection = reflection_texture(ctx, layout.size)
-        if layout.history:
+        if layout.history is not None:
             # Half floats: a blend of weight w stalls at 0.5 / (1 - w) steps of its storage, which
             # in 8 bits would be ten levels at w = 0.95.
-            self.history = reflection_texture(ctx, layout.size, "f2")  # the last frame's blend
-            self.blended = reflection_texture(ctx, layout.size, "f2")  # this frame's; the two swap each frame
+            self.history = reflection_texture(ctx, layout.history, "f2")  # the last frame's blend
+            self.blended = reflection_texture(ctx, layout.history, "f2")  # this frame's; the two swap each frame
+            # How many samples' worth each pixel of the blend holds (glsl/sspr_temporal.comp).
+            self.history_samples = _samples_texture(ctx, layout.history)
+            self.blended_samples = _samples_texture(ctx, layout.history)
         self.rejection: moderngl.Texture | None = None  # keep_rejection()
 
     @property
@@ -107,18 +111,28 @@ class SSPRTargets:
         """Make or release the r8 texture of where the history was rejected, which the viewer's
         view of it reads. It is not part of the layout: showing it keeps the history."""
         if wanted and self.rejection is None:
-            self.rejection = self.reflection.ctx.texture(self.layout.size, 1)
+            self.rejection = self.reflection.ctx.texture(self.layout.history, 1)
         elif not wanted and self.rejection is not None:
             self.rejection.release()
             self.rejection = None
 
     def swap_history(self):
         self.history, self.blended = self.blended, self.history
+        self.history_samples, self.blended_samples = self.blended_samples, self.history_samples
 
     def release(self):
-        for name in ("projection", "reflection", "history", "blended", "rejection"):
+        for name in ("projection", "reflection", "history", "blended", "history_samples", "blended_samples",
+                     "rejection"):
             if getattr(self, name, None) is not None:
                 getattr(self, name).release()
+
+
+def _samples_texture(ctx: moderngl.Context, size: tuple[int, int]) -> moderngl.Texture:
+    """One half float per pixel, read bilinearly where the history is reprojected."""
+    texture = ctx.texture(size, 1, dtype="f2")
+    texture.filter = (moderngl.LINEAR, moderngl.LINEAR)
+    texture.repeat_x = texture.repeat_y = False
+    return texture
 
 
 def _check_fits(ctx: moderngl.Context, layout: Layout) -> None:

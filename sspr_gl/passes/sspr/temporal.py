@@ -1,12 +1,17 @@
 """SSPR temporal history (glsl/sspr_temporal.comp), when temporal_history > 0.
 
 Reads: Resolve's reflection of this frame; the projection buffer's winners (each texel's source,
-       as Resolve found it) and the full-size scene depth (where that source is); targets.history,
-       the last frame's blend.
-Writes: targets.blended (half-float RGBA): this frame's reflection blended with the last one's,
-        reprojected through the mirror and clamped to this frame's neighbourhood; where the
-        viewer shows it, targets.rejection (how much of the history the clamp cut away). Then the
-        two swap, so the blend is the next frame's history.
+       as Resolve found it) and the full-size scene depth (where that source is); targets.history
+       and targets.history_samples, the last frame's blend and how many samples' worth each of
+       its pixels holds.
+Writes: targets.blended (half-float RGBA) and targets.blended_samples: this frame's reflection
+        blended with the last one's, reprojected through the mirror and clamped to this frame's
+        neighbourhood; where the viewer shows it, targets.rejection (how much of the history the
+        clamp cut away). Then each pair swaps, so the blend is the next frame's history.
+
+The history is at the RT's size, or with temporal_upsampling at the screen's (`history_size`):
+temporal upsampling, where each pixel gathers what the RT's samples show near it as they move
+over the content.
 
 The history is kept only while it belongs to the frame: a cut (the camera turned or moved more
 than a frame of any real camera path would), a resize and any change of a parameter the
@@ -14,10 +19,10 @@ reflection depends on drop it (`History.usable`). A frame without usable history
 a single `sspr render`) shows Resolve's reflection, bit for bit, and only seeds the history.
 
 With temporal_jitter at RT scales above 1 each frame of a history samples its sources at another
-full-size texel of their RT texel's block (`Sampling`: Project, Pick and Resolve read it), so
-that the history averages the whole block where one frame sees one texel of it.
+full-size texel of their RT texel's block and moves the RT's texel grid with them (`Sampling`:
+Project, Pick and Resolve read it), so that the history averages the whole block where one frame
+sees one texel of it.
 """
-
 from __future__ import annotations
 
 import dataclasses
@@ -46,6 +51,14 @@ CUT_DISTANCE = 0.25  # of the last camera's distance to its target
 # A clamped history that still differs from this frame's texel by this much (in any channel) is
 # dropped, and trusted in proportion below it (glsl/sspr_temporal.comp).
 HISTORY_DOUBT = 0.5
+# How far from an RT texel's sample, in pixels, this frame still counts in full at RT scales
+# above 1: its share falls as exp(-(distance / SAMPLE_SPREAD)^2) (glsl/sspr_temporal.comp).
+SAMPLE_SPREAD = 1.0
+
+
+def history_size(params: Params, rt_size: tuple[int, int], frame_size: tuple[int, int]) -> tuple[int, int]:
+    """The history's size: the screen's with temporal upsampling, else the RT's."""
+    return frame_size if params.temporal_upsampling == "on" else rt_size
 
 
 def history_key(params: Params) -> Params:
@@ -131,14 +144,18 @@ class TemporalPass:
             "mirror_clip_from_ndc": upload_matrix(view.mirror_clip_from_ndc),
             "history_clip_from_ndc": upload_matrix(view.history_clip_from_ndc(previous or view)),
             "history_weight": params.temporal_history if previous is not None else 0.0,
-            "history_doubt": HISTORY_DOUBT,
+            "most_samples": params.temporal_history / (1.0 - params.temporal_history),
+            "history_doubt": HISTORY_DOUBT, "sample_spread": SAMPLE_SPREAD,
+            "target_shift": sampling.target_shift(targets.size, frame.size),
         })
         targets.reflection.use(TextureUnit.REFLECTION)
         targets.history.use(TextureUnit.HISTORY)
+        targets.history_samples.use(TextureUnit.HISTORY_SAMPLES)
         frame.depth.use(TextureUnit.SCENE_DEPTH)
         targets.bind_projection()
         targets.blended.bind_to_image(ImageUnit.OUTPUT, read=False, write=True)
+        targets.blended_samples.bind_to_image(ImageUnit.OUTPUT_THIRD, read=False, write=True)
         if targets.rejection is not None:
             targets.rejection.bind_to_image(ImageUnit.OUTPUT_EXTRA, read=False, write=True)
-        dispatch(shader, targets.size)
+        dispatch(shader, targets.layout.history)
         targets.swap_history()
