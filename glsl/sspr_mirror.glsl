@@ -33,6 +33,13 @@
 // half way: pulled in, an edge leaves empty texels that nothing behind fills, and where a box's
 // vertical side meets its slanted bottom edge the walk reads the corner as one line's step and
 // would pull the side in. Over the floor itself (which the mirror does not show), half way.
+// A sliver, a surface one sample wide across an axis beside a nearer surface (a face seen edge-on
+// beside the front it turns from, or a strip of a surface that goes on behind the nearer one),
+// says nothing of its width inside its texel but that it holds the sample: taking the width
+// uniform between none and the whole texel, and the sample anywhere in it, a point a fraction d
+// of a step from the sample is inside with probability (1 - d) - d ln(1 / d), which is over one
+// half only below d = 0.19, so its sides away from the nearer surface reach that far (half way
+// they made its mirrored quadrilateral a step wide over what lies beside it).
 //
 // The code keeps the 3x3 neighbourhood in named variables, not arrays: a compiler may put an
 // array that loops index in memory, which costs a software rasterizer more than all the math.
@@ -66,6 +73,7 @@ const int MAX_COVER = 16;
 // (see the header).
 const float HALF_WAY = 0.5;
 const float BEHIND_REACH = 1.0;
+const float SLIVER_REACH = 0.19;
 
 // Where a point whose mirror image has clip coordinates `clip` and that stands `height` above the
 // plane lands, in target texels (texel i's centre at i + 0.5), LR stretch included.
@@ -253,10 +261,15 @@ bool hides_reflecting(vec4 self, vec4 neighbour, vec2 ndc_xy) {
 }
 #endif
 
+// Whether a neighbour is geometry nearer the camera than the source (reversed-Z: nearer is larger).
+bool nearer(vec4 self, vec4 neighbour) {
+    return neighbour.w > 0.5 && neighbour.z > self.z;
+}
+
 // The reach of a side the surface does not continue past (see the header): a whole step toward a
 // nearer surface, else half way.
 float side_reach(vec4 self, vec4 neighbour) {
-    return neighbour.w > 0.5 && neighbour.z > self.z ? BEHIND_REACH : HALF_WAY;
+    return nearer(self, neighbour) ? BEHIND_REACH : HALF_WAY;
 }
 
 // A surface turned away from the mirror (or edge-on to it) is behind what the mirror shows, so
@@ -411,6 +424,14 @@ bool mirror_footprint(ivec2 source, ivec2 rt_size, out float height, out vec2 c0
             else down = reach;
         }
 #endif
+        // A sliver beside a nearer surface (see the header): its sides away from that surface
+        // reach SLIVER_REACH.
+        bool x_sliver = !x_known && (nearer(n11, n21) || nearer(n11, n01));
+        bool y_sliver = !y_known && (nearer(n11, n12) || nearer(n11, n10));
+        if (x_sliver && !nearer(n11, n21)) right = vec2(SLIVER_REACH);
+        if (x_sliver && !nearer(n11, n01)) left = vec2(SLIVER_REACH);
+        if (y_sliver && !nearer(n11, n12)) up = vec2(SLIVER_REACH);
+        if (y_sliver && !nearer(n11, n10)) down = vec2(SLIVER_REACH);
         if (!shared0) c0 = centre - left.x * step_x - down.x * step_y;
         if (!shared1) c1 = centre + right.x * step_x - down.y * step_y;
         if (!shared2) c2 = centre + right.y * step_x + up.y * step_y;

@@ -110,6 +110,14 @@ def test_a_folded_texel_keeps_the_part_that_faces_the_mirror(results, encoding):
 
 
 @pytest.mark.parametrize("encoding", ENCODINGS)
+def test_an_edge_on_side_covers_no_more_than_its_sample_says(results, encoding):
+    """A box's side seen edge-on, one sample wide beside its front: reaching half a step to the
+    other side, its mirrored quadrilateral covered a column of what lies beside it in the mirror
+    (4.9 dB under the ceiling on llvmpipe); at SLIVER_REACH, 1.9."""
+    assert results["a box's side seen edge-on", encoding]["gap_db"] <= 3.0
+
+
+@pytest.mark.parametrize("encoding", ENCODINGS)
 def test_a_world_far_from_the_origin_reflects_as_one_at_it(results, encoding):
     """At y = 10^5 float32 keeps vertex positions to 2^-7 units, so the scene itself is not the same
     to the last bit there: the planar reference's own texels change by a few. The SSPR may change

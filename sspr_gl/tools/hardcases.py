@@ -16,12 +16,13 @@ from pathlib import Path
 
 import numpy as np
 
+from .. import resources
 from ..errors import UserError
 from ..frame import Renderer
 from ..gl.context import renderer_info
 from ..params import ENCODINGS, Params
 from ..scene import Camera
-from ..scene.loader import load_scene_text
+from ..scene.loader import load_scene, load_scene_text
 from . import metrics, report
 from .report import markdown_table, table_number
 
@@ -144,7 +145,7 @@ def rolled(degrees: float, position=(0.0, 1.6, 4.0), target=(0.0, 0.3, 0.0)) -> 
 @dataclass(frozen=True)
 class Case:
     name: str
-    scene: str                      # TOML text of the scene
+    scene: str                      # TOML text of the scene, or a shipped scene's name
     camera: Camera | None = None    # None: the scene's own
     params: dict = field(default_factory=dict)
     size: tuple[int, int] = (320, 180)
@@ -196,6 +197,10 @@ CASES = [
          why="long silhouettes over a reflecting surface, stretched by the mirror: the edge between samples"),
     Case("balls: the mirror's own silhouettes", BALLS, params=dict(metrics.NOTHING_HIDDEN),
          why="a curved surface turns away from the mirror inside a source texel: the texel's image is folded"),
+    Case("a box's side seen edge-on", "default",
+         Camera(position=(0.72, 2.37, 6.46), target=(0.0, 0.66, 0.0)), params=dict(metrics.NOTHING_HIDDEN),
+         why="the shipped default scene: the red box's side is one sample wide between the background and its front, "
+             "its width inside the texel unknown"),
     Case("LR stretch strongest", box_and_wall(), params={"lr_stretch_threshold": 0.0, "lr_stretch_intensity": 8.0},
          why="the stretch's high extreme: it smears"),
 ]
@@ -218,6 +223,8 @@ def run_case(renderer: Renderer, case: Case, encoding: str) -> dict:
 
 
 def renderer_for(ctx, case: Case) -> Renderer:
+    if case.scene in resources.shipped_scene_names():
+        return Renderer(ctx, load_scene(case.scene))
     return Renderer(ctx, load_scene_text(case.scene, f"<hard case: {case.name}>"))
 
 
