@@ -25,6 +25,8 @@ import math
 from dataclasses import dataclass
 from pathlib import Path
 
+from adjustText import adjust_text
+from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
 
 from .. import resources
@@ -499,18 +501,22 @@ def plot_speed_vs_error(data: dict, path: Path):
     ceiling's error as a line no screen-space method can go under."""
     scenes = list(dict.fromkeys(row["scene"] for row in data["results"])) or ["(none measured)"]
     sizes = list(dict.fromkeys(tuple(row["size"]) for row in data["results"])) or [(0, 0)]
-    figure = Figure(figsize=(max(4.2 * len(sizes), 7.0), 3.4 * len(scenes) + 0.8))
-    panels = figure.subplots(len(scenes), len(sizes), squeeze=False, sharey=True)
+    figure = Figure(figsize=(max(5.5 * len(sizes), 7.0), 4.2 * len(scenes) + 0.8))
+    FigureCanvasAgg(figure)  # adjustText measures the labels with the canvas's renderer
+    # A scene's panels share their error axis; scenes differ too much in error for one axis.
+    panels = figure.subplots(len(scenes), len(sizes), squeeze=False, sharey="row")
     methods = list(REFLECTION_METHODS)
+    labels: dict[tuple[int, int], list] = {}
     for row in data["results"]:
         error = row["metrics"]["rmse_available"]
         if error is None:
             continue
-        axes = panels[scenes.index(row["scene"])][sizes.index(tuple(row["size"]))]
+        at = (scenes.index(row["scene"]), sizes.index(tuple(row["size"])))
+        axes = panels[at[0]][at[1]]
         axes.scatter(row["reflection_ms"], error, color=f"C{methods.index(row['method'])}", s=40,
                      edgecolor="black", linewidth=0.5, label=row["method"])
-        axes.annotate(row["label"].replace(" rt_scale=", " rt").replace(" ssr_", " "),
-                      (row["reflection_ms"], error), textcoords="offset points", xytext=(4, 3), fontsize=7)
+        labels.setdefault(at, []).append(axes.text(row["reflection_ms"], error, _short_label(row["label"]),
+                                                   fontsize=6.5))
     for (scene, size), rows in _grouped_by(data["results"], lambda row: (row["scene"], tuple(row["size"]))):
         ceiling = rows[0]["metrics"]["ceiling"]["rmse_available"]
         if ceiling is not None:  # the same truth for every row of a scene and size
@@ -527,9 +533,19 @@ def plot_speed_vs_error(data: dict, path: Path):
                                                                                 strict=True)}
     if handles:
         figure.legend(handles.values(), handles.keys(), loc="lower center", ncol=len(handles), fontsize=8)
-    figure.suptitle(f"Speed against error (truth: planar reference) on {report.device_caption(data)}", fontsize=8)
-    figure.tight_layout(rect=(0, 0.04, 1, 1))
+    figure.suptitle(f"Speed against error (truth: planar reference)\non {report.device_caption(data)}", fontsize=8)
+    figure.tight_layout(rect=(0, 0.03, 1, 0.975))
+    for (r, c), texts in labels.items():  # after the layout, so that the labels move in their final axes
+        adjust_text(texts, ax=panels[r][c], arrowprops={"arrowstyle": "-", "color": "0.5", "linewidth": 0.5})
     report.save_figure(figure, path)
+
+
+def _short_label(label: str) -> str:
+    """A setting's label as a plot's annotation: "sspr rt1 exact" for "sspr rt_scale=1 encoding=exact"."""
+    words = label.replace(" rt_scale=", " rt").split()
+    return " ".join(word.split("=", 1)[1] if word.startswith(("encoding=", "projection_buffer=", "color_read="))
+                    else word.replace("ssr_", "").replace("silhouette_search=", "search ")
+                    .replace("temporal_history=", "history ") for word in words)
 
 
 def plot_flicker_vs_cost(data: dict, path: Path):
