@@ -27,7 +27,7 @@ class ImageUnit(IntEnum):
     PROJECTION = 0     # the SSPR projection buffer, as an r32ui image array
     OUTPUT = 1         # a compute pass's result image
     OUTPUT_EXTRA = 2   # a second result image of the same pass
-    OUTPUT_THIRD = 3   # a third
+    OUTPUT_THIRD = 3   # a third result image of the same pass
 
 
 class StorageBinding(IntEnum):

@@ -22,8 +22,8 @@ MAX_RT_SIDE = {"seed": 4096, "exact": 65536}
 class Layout:
     """What the SSPR's targets are for a frame: RT size (w, h), encoding and storage of the
     projection buffer, whether the RT is the full size (its sources are then neighbouring
-    full-size texels), and the size of the temporal history where one is kept (the frame's:
-    temporal.py)."""
+    full-size texels), and the size of the temporal history where one is kept (the RT's, or the
+    frame's with temporal upsampling: temporal.py)."""
     size: tuple[int, int]
     encoding: str  # params.ENCODINGS
     storage: str   # params.PROJECTION_BUFFERS
