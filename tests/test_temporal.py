@@ -13,8 +13,8 @@ from support import BOX_SCENE, record_gpu_objects
 from sspr_gl.frame import Renderer
 from sspr_gl.gl.memory import held_memory
 from sspr_gl.params import SPECS
-from sspr_gl.passes.sspr.resolve import CENTRES, ResolvePass
-from sspr_gl.passes.sspr.temporal import CUT_DEGREES, sample_offset
+from sspr_gl.passes.sspr.resolve import CENTRES, ResolvePass, Sampling
+from sspr_gl.passes.sspr.temporal import CUT_DEGREES, History, sample_offset
 from sspr_gl.scene.loader import load_scene, load_scene_text
 from sspr_gl.tools import motion
 
@@ -154,6 +154,32 @@ def test_a_jittered_history_reads_one_texel_a_frame_the_centre_among_them(render
     assert seen[0] == CENTRES  # the first frame is a frame without a history
     assert all(sampling.jittered for sampling in seen[1:])  # the block's centre read alone too, not averaged
     assert sorted(sampling.offset for sampling in seen[1:]) == [(-1, -1), (-1, 0), (0, -1), (0, 0)]
+
+
+@pytest.mark.parametrize("offset", [(1, 0), (-1, -1)])
+def test_a_jittered_frame_shows_the_mirror_at_its_moved_texel_centres(ctx, monkeypatch, offset):
+    """A jittered frame moves the RT's texel grid with its samples: each texel then matches the
+    planar reference at its centre moved by the offset better than at the unmoved centre (on the
+    shipped default scene, whose shading varies across the reflection both ways)."""
+    renderer = Renderer(ctx, load_scene("default"))
+    size, rt_scale = (480, 272), 2
+    params = renderer.scene.params.replace(noise_intensity=0.0, fade_vertical=0.0, fade_horizontal=0.0)
+    truth = renderer.render(size, params.replace(method="planar")).reflection
+    monkeypatch.setattr(History, "start_frame", lambda self, view, params: Sampling(offset, jittered=True))
+    reflection = renderer.render(size, params.replace(rt_scale=rt_scale)).reflection
+
+    def error_at(shift):
+        # Texel centres lie on pixel corners at an even scale: the truth there is its 2x2 mean.
+        xs, ys = (np.arange(n) * rt_scale + rt_scale // 2 + d for n, d in zip(reflection.shape[1::-1], shift,
+                                                                               strict=True))
+        inside_x, inside_y = (xs >= 1) & (xs < size[0]), (ys >= 1) & (ys < size[1])
+        xs, ys = xs[inside_x], ys[inside_y]
+        there = sum(truth[ys - dy][:, xs - dx] for dx in (0, 1) for dy in (0, 1)) / 4.0
+        shown = reflection[inside_y][:, inside_x]
+        both = (there[..., 3] > 0.99) & (shown[..., 3] > 0.99)
+        return np.abs(there - shown)[both][:, :3].mean()
+
+    assert error_at(offset) < 0.9 * error_at((0, 0))
 
 
 def test_flicker_is_zero_for_the_truth_itself_and_grows_with_a_shimmer(renderer):
