@@ -36,7 +36,9 @@ def test_render_writes_images_record_and_dump(tmp_path):
     expected = {"color": ("float32", (64, 96, 4)), "depth": ("float32", (64, 96)),
                 "hash": ("uint32", (16, 24)), "source": ("int32", (16, 24, 2)),
                 "reflection": ("float32", (16, 24, 4)), "view": ("float32", (4, 4)),
-                "proj": ("float32", (4, 4)), "plane_y": ("float32", ()), "rt_size": ("int32", (2,))}
+                "proj": ("float32", (4, 4)), "plane_y": ("float32", ()), "rt_size": ("int32", (2,)),
+                "quads": ("float32", (16, 24, 4, 2)), "quad_covers": ("bool", (16, 24)),
+                "source_height": ("float32", (16, 24))}
     assert {key: (str(dump[key].dtype), dump[key].shape) for key in dump.files} == expected
     assert np.array_equal(dump["source"], decode_sources(dump["hash"]))
     assert np.allclose(dump["proj"] @ dump["view"], camera.clip_from_eye(1.5) @ camera.eye_from_world(), atol=1e-6)

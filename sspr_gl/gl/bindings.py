@@ -32,6 +32,7 @@ class ImageUnit(IntEnum):
 
 class StorageBinding(IntEnum):
     PROJECTION = 0     # the SSPR projection buffer, as a storage buffer
+    QUADS = 1          # the SSPR sources' mirrored quadrilaterals, for the dump
 
 
 PREFIXES = {TextureUnit: "TEXTURE", ImageUnit: "IMAGE", StorageBinding: "STORAGE"}

@@ -32,6 +32,7 @@ from ..targets import FrameTargets, remade
 from .clear import ClearPass
 from .pick import PickPass
 from .project import ProjectPass, mirror_defines, mirror_uniforms
+from .quads import QuadsPass
 from .resolve import ResolvePass
 from .targets import EMPTY_HASH, Layout, SSPRTargets, decode_exact_sources, decode_sources, rt_size
 from .temporal import History, TemporalPass, history_size
@@ -51,11 +52,13 @@ class SSPR:
         self.clear = ClearPass()
         self.project = ProjectPass(ctx)
         self.pick = PickPass(ctx)
+        self.quads = QuadsPass(ctx)  # the dump's only
         self.resolve = ResolvePass(ctx)
         self.temporal = TemporalPass(ctx)
         self.history = History()
         self.record_rejection = False  # the viewer's view of where the history was rejected sets it
         self.targets: SSPRTargets | None = None
+        self.projected: tuple | None = None  # the last frame's Project inputs, for the dump's quadrilaterals
 
     def run(self, frame: FrameTargets, view: FrameView, params: Params, timer) -> moderngl.Texture:
         size = rt_size(frame.size, params.rt_scale, params.encoding)
@@ -75,9 +78,11 @@ class SSPR:
         with timer.measure("sspr_clear"):
             self.clear.run(self.targets)
         uniforms = None
+        self.projected = None
         if view.sees_mirror:
             defines = mirror_defines(params)
             uniforms = mirror_uniforms(view, params, layout.size, sampling)
+            self.projected = (frame, defines, uniforms)
             with timer.measure("sspr_project"):
                 self.project.run(frame, self.targets, defines, uniforms)
             if layout.encoding == "exact":
@@ -113,8 +118,12 @@ class SSPR:
 
     def dump(self) -> dict[str, np.ndarray]:
         layers = self.targets.read_projection()
+        quads = {}
+        if self.projected is not None:
+            frame, defines, uniforms = self.projected
+            quads = self.quads.read(frame, self.targets, defines, uniforms)
         if self.targets.layout.encoding == "seed":
-            return {"hash": layers[0], "source": decode_sources(layers[0])}
+            return {"hash": layers[0], "source": decode_sources(layers[0]), **quads}
         heights = layers[0].view(np.float32).copy()
         heights[layers[0] == EMPTY_HASH] = -1.0  # as "source" is -1 there: nothing reached the texel
-        return {"height": heights, "source": decode_exact_sources(layers[1])}
+        return {"height": heights, "source": decode_exact_sources(layers[1]), **quads}

@@ -1,0 +1,43 @@
+"""SSPR quadrilaterals, for the dump only (glsl/sspr_quads.comp).
+
+Reads: what Project reads (the full-size scene depth; the view and parameters as its uniforms).
+Writes: a storage buffer made for one read-back and released: per source, whether its mirrored
+        quadrilateral covers anything, its height above the plane and the quadrilateral's corners
+        in target texels, exactly as Project placed them.
+"""
+
+import moderngl
+import numpy as np
+
+from ...gl.bindings import StorageBinding, TextureUnit
+from ...gl.uniforms import set_uniforms
+from ..compute import ShaderVariants, dispatch
+from ..targets import FrameTargets
+from .targets import SSPRTargets
+
+VALUES_PER_SOURCE = 10  # covers, height, four corners (glsl/sspr_quads.comp)
+
+
+class QuadsPass:
+    shader_file = "sspr_quads.comp"
+
+    def __init__(self, ctx: moderngl.Context):
+        self.ctx = ctx
+        self.shaders = ShaderVariants(ctx, self.shader_file)
+
+    def read(self, frame: FrameTargets, targets: SSPRTargets, defines: dict, uniforms: dict) -> dict[str, np.ndarray]:
+        """The dump's arrays of every source's quadrilateral, with Project's defines and uniforms."""
+        width, height = targets.size
+        buffer = self.ctx.buffer(reserve=width * height * VALUES_PER_SOURCE * 4)
+        try:
+            shader = self.shaders({**targets.layout.defines(), **defines})
+            set_uniforms(shader, {"rt_size": targets.size, **uniforms})
+            frame.depth.use(TextureUnit.SCENE_DEPTH)
+            buffer.bind_to_storage_buffer(StorageBinding.QUADS)
+            dispatch(shader, targets.size)
+            self.ctx.memory_barrier(moderngl.BUFFER_UPDATE_BARRIER_BIT)
+            values = np.frombuffer(buffer.read(), np.float32).reshape(height, width, VALUES_PER_SOURCE)
+        finally:
+            buffer.release()
+        return {"quad_covers": values[..., 0] > 0.5, "source_height": values[..., 1].copy(),
+                "quads": values[..., 2:].reshape(height, width, 4, 2).copy()}

@@ -1,0 +1,62 @@
+"""The dump's mirrored quadrilaterals (sspr/quads.py) are the ones Project wrote with: every texel a
+source won lies in that source's quadrilateral, the exact encoding's least height is its winner's
+own, and every corner lies within the reach the mirror math (numpy, from the dumped depth) gives
+around the source's image."""
+
+import numpy as np
+import pytest
+from mirror_math import footprint_reach, source_images
+
+from sspr_gl.params import ENCODINGS
+
+SIZE = (160, 90)
+
+
+def dumped(renderers, scene_name, **changes):
+    renderer = renderers(scene_name)
+    return renderer.render(SIZE, renderer.scene.params.replace(**changes), dump=True)
+
+
+def winners(buffers):
+    """The texels some source won, (x, y) each, and those sources."""
+    source = buffers["source"]
+    ys, xs = np.nonzero(source[..., 0] >= 0)
+    return xs, ys, source[ys, xs, 0], source[ys, xs, 1]
+
+
+@pytest.mark.parametrize("scene_name", ["default", "hall"])
+@pytest.mark.parametrize("encoding", ENCODINGS)
+@pytest.mark.parametrize("rt_scale", [1, 2])
+def test_every_texel_lies_in_the_quadrilateral_of_the_source_that_won_it(renderers, scene_name, encoding, rt_scale):
+    buffers = dumped(renderers, scene_name, encoding=encoding, rt_scale=rt_scale).buffers
+    xs, ys, sources_x, sources_y = winners(buffers)
+    assert xs.size > 100
+    assert buffers["quad_covers"][sources_y, sources_x].all()
+    corners = buffers["quads"][sources_y, sources_x].astype(np.float64)  # (n, 4, 2)
+    centres = np.stack([xs + 0.5, ys + 0.5], axis=-1)[:, None, :]
+    edges = np.roll(corners, -1, axis=1) - corners
+    to_centre = centres - corners
+    cross = edges[..., 0] * to_centre[..., 1] - edges[..., 1] * to_centre[..., 0]
+    # Inside or on the border, as sspr_mirror.glsl's covers() has it (never left of an edge), to
+    # float32's rounding of corners some hundreds of texels from the origin.
+    rounding = 1e-5 * np.linalg.norm(edges, axis=-1) * (np.abs(corners).max() + 1.0)
+    assert (cross <= rounding).all()
+
+
+def test_the_exact_least_height_is_its_winners_own(renderers):
+    buffers = dumped(renderers, "hall", encoding="exact").buffers
+    xs, ys, sources_x, sources_y = winners(buffers)
+    np.testing.assert_array_equal(buffers["height"][ys, xs], buffers["source_height"][sources_y, sources_x])
+
+
+@pytest.mark.parametrize("scene_name", ["default", "arcade"])
+def test_every_corner_lies_within_reach_of_the_mirror_math_image(renderers, scene_name):
+    frame = dumped(renderers, scene_name)
+    buffers = frame.buffers
+    images, _ = source_images(buffers, frame.params, frame.view.plane_y, frame.view.camera.forward[1])
+    covering = buffers["quad_covers"]
+    reach = footprint_reach(images)[covering]
+    apart = np.linalg.norm(buffers["quads"][covering] - images[covering][:, None, :], axis=-1).max(axis=-1)
+    assert covering.sum() > 100 and np.isfinite(apart).all()
+    assert (apart <= reach + 1e-3).all()
+    assert not buffers["quads"][~covering].any() and not buffers["source_height"][~covering].any()
