@@ -15,7 +15,7 @@ from sspr_gl.gl.memory import held_memory
 from sspr_gl.params import SPECS
 from sspr_gl.passes.sspr.resolve import CENTRES, ResolvePass, Sampling
 from sspr_gl.passes.sspr.temporal import CUT_DEGREES, History, sample_offset
-from sspr_gl.scene.loader import load_scene, load_scene_text
+from sspr_gl.scene.loader import load_scene_text
 from sspr_gl.tools import motion
 
 SIZE = (160, 90)
@@ -103,12 +103,12 @@ def test_an_upsampling_history_of_a_still_camera_converges_to_the_frame_upsample
     np.testing.assert_allclose(finals[-1], finals[0], atol=1.001 / 255)
 
 
-def test_upsampling_flickers_less_than_a_history_at_the_rt_size(ctx):
+def test_upsampling_flickers_less_than_a_history_at_the_rt_size(renderers):
     """Along a dolly of the shipped default scene at RT scale 4, a history at the screen's size
     keeps what a history at the RT's size blurs away each frame: less flicker (7 % less, measured
     on llvmpipe), and no more error. (On a scene whose reflection barely flickers, the box of the
     other tests, the two are within 2 %.)"""
-    renderer = Renderer(ctx, load_scene("default"))
+    renderer = renderers("default")
     size, frames = (320, 180), 10
     truth = motion.PathTruth.of(renderer, size, renderer.scene.params.replace(method="planar"), "dolly", frames)
     at = {upsampling: motion.measure(renderer, size, with_history(renderer, 0.8, rt_scale=4,
@@ -157,11 +157,11 @@ def test_a_jittered_history_reads_one_texel_a_frame_the_centre_among_them(render
 
 
 @pytest.mark.parametrize("offset", [(1, 0), (-1, -1)])
-def test_a_jittered_frame_shows_the_mirror_at_its_moved_texel_centres(ctx, monkeypatch, offset):
+def test_a_jittered_frame_shows_the_mirror_at_its_moved_texel_centres(renderers, monkeypatch, offset):
     """A jittered frame moves the RT's texel grid with its samples: each texel then matches the
     planar reference at its centre moved by the offset better than at the unmoved centre (on the
     shipped default scene, whose shading varies across the reflection both ways)."""
-    renderer = Renderer(ctx, load_scene("default"))
+    renderer = renderers("default")
     size, rt_scale = (480, 272), 2
     params = renderer.scene.params.replace(noise_intensity=0.0, fade_vertical=0.0, fade_horizontal=0.0)
     truth = renderer.render(size, params.replace(method="planar")).reflection

@@ -28,10 +28,12 @@ class FrameTargets:
         self.depth.release()
 
 
-def reflection_texture(ctx: moderngl.Context, size: tuple[int, int], dtype: str = "f1") -> moderngl.Texture:
-    """A reflection (premultiplied RGBA; RGBA8 unless `dtype` says otherwise), filtered bilinearly
-    and clamped at the screen edge when the floor pass looks it up."""
-    texture = ctx.texture(size, 4, dtype=dtype)
+def reflection_texture(ctx: moderngl.Context, size: tuple[int, int], dtype: str = "f1",
+                       components: int = 4) -> moderngl.Texture:
+    """A reflection (premultiplied RGBA; RGBA8 unless `dtype` says otherwise), or what a history
+    keeps beside one (`components`), filtered bilinearly and clamped at the screen edge when the
+    floor pass looks it up or a history is reprojected."""
+    texture = ctx.texture(size, components, dtype=dtype)
     texture.filter = (moderngl.LINEAR, moderngl.LINEAR)
     texture.repeat_x = texture.repeat_y = False
     return texture

@@ -9,33 +9,27 @@ Writes: a storage buffer made for one read-back and released: per source, whethe
 import moderngl
 import numpy as np
 
-from ...gl.bindings import StorageBinding, TextureUnit
-from ...gl.uniforms import set_uniforms
-from ..compute import ShaderVariants, dispatch
+from ...gl.bindings import StorageBinding
 from ..targets import FrameTargets
+from .project import ProjectPass
 from .targets import SSPRTargets
 
 VALUES_PER_SOURCE = 10  # covers, height, four corners (glsl/sspr_quads.comp)
 
 
-class QuadsPass:
+class QuadsPass(ProjectPass):
+    """Runs over the same sources with the same inputs as Project (as Pick does); only its shader
+    and what it writes differ."""
     shader_file = "sspr_quads.comp"
-
-    def __init__(self, ctx: moderngl.Context):
-        self.ctx = ctx
-        self.shaders = ShaderVariants(ctx, self.shader_file)
 
     def read(self, frame: FrameTargets, targets: SSPRTargets, defines: dict, uniforms: dict) -> dict[str, np.ndarray]:
         """The dump's arrays of every source's quadrilateral, with Project's defines and uniforms."""
-        width, height = targets.size
-        buffer = self.ctx.buffer(reserve=width * height * VALUES_PER_SOURCE * 4)
+        ctx, (width, height) = self.shaders.ctx, targets.size
+        buffer = ctx.buffer(reserve=width * height * VALUES_PER_SOURCE * 4)
         try:
-            shader = self.shaders({**targets.layout.defines(), **defines})
-            set_uniforms(shader, {"rt_size": targets.size, **uniforms})
-            frame.depth.use(TextureUnit.SCENE_DEPTH)
             buffer.bind_to_storage_buffer(StorageBinding.QUADS)
-            dispatch(shader, targets.size)
-            self.ctx.memory_barrier(moderngl.BUFFER_UPDATE_BARRIER_BIT)
+            self.run(frame, targets, defines, uniforms)
+            ctx.memory_barrier(moderngl.BUFFER_UPDATE_BARRIER_BIT)
             values = np.frombuffer(buffer.read(), np.float32).reshape(height, width, VALUES_PER_SOURCE)
         finally:
             buffer.release()

@@ -87,8 +87,8 @@ class SSPRTargets:
             self.history = reflection_texture(ctx, layout.history, "f2")  # the last frame's blend
             self.blended = reflection_texture(ctx, layout.history, "f2")  # this frame's; the two swap each frame
             # How many samples' worth each pixel of the blend holds (glsl/sspr_temporal.comp).
-            self.history_samples = _samples_texture(ctx, layout.history)
-            self.blended_samples = _samples_texture(ctx, layout.history)
+            self.history_samples = reflection_texture(ctx, layout.history, "f2", components=1)
+            self.blended_samples = reflection_texture(ctx, layout.history, "f2", components=1)
         self.rejection: moderngl.Texture | None = None  # keep_rejection()
 
     @property
@@ -125,14 +125,6 @@ class SSPRTargets:
                      "rejection"):
             if getattr(self, name, None) is not None:
                 getattr(self, name).release()
-
-
-def _samples_texture(ctx: moderngl.Context, size: tuple[int, int]) -> moderngl.Texture:
-    """One half float per pixel, read bilinearly where the history is reprojected."""
-    texture = ctx.texture(size, 1, dtype="f2")
-    texture.filter = (moderngl.LINEAR, moderngl.LINEAR)
-    texture.repeat_x = texture.repeat_y = False
-    return texture
 
 
 def _check_fits(ctx: moderngl.Context, layout: Layout) -> None:
