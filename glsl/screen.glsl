@@ -10,11 +10,23 @@ bool is_background(float depth) {
     return depth <= 0.0;
 }
 
+// SAMPLE_STRIDE (sspr/targets.py): the RT scale where it divides the screen's size on both axes
+// (1: the RT is the screen), else 0. Where it does, the texel under an RT texel's centre is found
+// without a division: a CPU has no vector integer division, so a software rasterizer divides lane
+// by lane, and Resolve read 1.6 times slower for it.
+#ifndef SAMPLE_STRIDE
+#define SAMPLE_STRIDE 0
+#endif
+
 // The full-size texel under an RT texel's centre: floor((rt_texel + 0.5) / rt_size * full_size),
 // in integers, because in floats rounding picks the neighbour whenever the centre falls on a
 // texel edge (it always does at RT scales 2 and 4).
 ivec2 full_texel_under(ivec2 rt_texel, ivec2 rt_size, ivec2 full_size) {
+#if SAMPLE_STRIDE > 0
+    return rt_texel * SAMPLE_STRIDE + SAMPLE_STRIDE / 2;
+#else
     return ((2 * rt_texel + 1) * full_size) / (2 * rt_size);
+#endif
 }
 
 // The full-size texel an SSPR source samples: the one under its RT texel's centre, moved by
@@ -24,10 +36,16 @@ ivec2 full_texel_under(ivec2 rt_texel, ivec2 rt_size, ivec2 full_size) {
 // centre on that axis, so every RT texel on the RT samples a texel on the screen.
 uniform ivec2 sample_offset;
 ivec2 sampled_texel(ivec2 rt_texel, ivec2 rt_size, ivec2 full_size) {
+#if SAMPLE_STRIDE == 1
+    return rt_texel;  // nothing jitters: an RT texel's block is one texel
+#elif SAMPLE_STRIDE > 1
+    return full_texel_under(rt_texel, rt_size, full_size) + sample_offset;  // every block lies on the screen
+#else
     ivec2 under = full_texel_under(rt_texel, rt_size, full_size);
     ivec2 moved = under + sample_offset;
     return ivec2(moved.x >= 0 && moved.x < full_size.x ? moved.x : under.x,
                  moved.y >= 0 && moved.y < full_size.y ? moved.y : under.y);
+#endif
 }
 
 // Two depths of one continuous surface: both geometry, apart by at most `max_step` of the nearer's
@@ -40,13 +58,6 @@ bool same_surface(float a, float b, float max_step) {
 // The depth an RT texel's source samples (at sampled_texel), the background's (0) off the RT.
 float source_depth(sampler2D depth, ivec2 rt_texel, ivec2 rt_size, ivec2 full_size) {
     if (any(lessThan(rt_texel, ivec2(0))) || any(greaterThanEqual(rt_texel, rt_size))) return 0.0;
-#ifdef RT_IS_FULL_SIZE
-#if RT_IS_FULL_SIZE
-    // The RT is the screen (RT scale 1, nothing jitters): each source samples its own texel.
-    // sampled_texel's divisions would double the silhouette walk's cost on a software rasterizer.
-    return texelFetch(depth, rt_texel, 0).r;
-#endif
-#endif
     return texelFetch(depth, sampled_texel(rt_texel, rt_size, full_size), 0).r;
 }
 

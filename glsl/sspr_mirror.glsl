@@ -341,7 +341,7 @@ bool mirror_footprint(ivec2 source, ivec2 rt_size, out float height, out vec2 c0
     vec4 row0 = mirror_clip_from_ndc[1] * ys.x + mirror_clip_from_ndc[3];
     vec4 row1 = mirror_clip_from_ndc[1] * ys.y + mirror_clip_from_ndc[3];
     vec4 row2 = mirror_clip_from_ndc[1] * ys.z + mirror_clip_from_ndc[3];
-#if RT_IS_FULL_SIZE
+#if SAMPLE_STRIDE == 1
     // The 3x3 are neighbouring full-size texels: four gathers fetch them all.
     vec2 texel_size = 1.0 / vec2(full_size);
     vec4 below_left = textureGather(scene_depth, vec2(mid) * texel_size);             // (x-1..x, y-1..y)

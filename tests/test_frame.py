@@ -18,18 +18,23 @@ def creations(ctx, monkeypatch):
 
 def test_frames_make_no_gpu_objects(renderers, creations):
     renderer = renderers("default")
-    params = renderer.scene.params.replace(rt_scale=2)  # the shaders of an RT smaller than the frame...
+    params = renderer.scene.params.replace(rt_scale=2)
     renderer.draw((64, 48), params)
     creations.clear()
     renderer.draw((64, 48), params)
     renderer.draw((64, 48), params.replace(fade_vertical=0.5, lr_stretch_intensity=1.0))
     assert creations == []
 
-    renderer.draw((64, 48), params.replace(rt_scale=4))  # ...serve every smaller RT
-    assert sorted(creations) == ["texture", "texture_array"]  # the SSPR's projection and reflection
+    # The SSPR's projection and reflection at the new RT size, and Project and Resolve compiled for
+    # the RT scale's sample stride (glsl/screen.glsl) ...
+    renderer.draw((64, 48), params.replace(rt_scale=4))
+    assert sorted(creations) == ["compute_shader"] * 2 + ["texture", "texture_array"]
     creations.clear()
-    renderer.draw((80, 48), params.replace(rt_scale=4))
+    renderer.draw((80, 48), params.replace(rt_scale=4))  # ... which serve every size the scale divides
     assert sorted(creations) == ["depth_texture", "framebuffer", "texture", "texture", "texture_array"]
+    creations.clear()
+    renderer.draw((64, 48), params)  # and the first RT scale's shaders are still there
+    assert "compute_shader" not in creations
 
 
 @pytest.mark.parametrize("change, made", [

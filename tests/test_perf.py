@@ -9,6 +9,7 @@ import numpy as np
 import pytest
 
 from sspr_gl.gl.readback import read_depth, read_uint
+from sspr_gl.passes.sspr.targets import sample_stride
 from sspr_gl.timing import cpu_side_per_frame
 from sspr_gl.tools.bandwidth_baseline import BandwidthBaseline
 from sspr_gl.tools.bench import crossovers, memory_of
@@ -16,16 +17,21 @@ from sspr_gl.tools.bench import crossovers, memory_of
 SIZE = (50, 31)  # odd, so every RT scale rounds up
 
 
-@pytest.mark.parametrize("rt_size", [(50, 31), (25, 16), (13, 8)])
-def test_bandwidth_baseline_writes_the_depth_under_each_rt_texel(ctx, renderers, rt_size):
+# An odd size, which no RT scale divides, and an even one, which each does (the shaders'
+# division-free rule, glsl/screen.glsl).
+@pytest.mark.parametrize(("size", "rt_size", "stride"), [
+    (SIZE, (50, 31), 1), (SIZE, (25, 16), 0), (SIZE, (13, 8), 0),
+    ((48, 32), (48, 32), 1), ((48, 32), (24, 16), 2), ((48, 32), (12, 8), 4)])
+def test_bandwidth_baseline_writes_the_depth_under_each_rt_texel(ctx, renderers, size, rt_size, stride):
+    assert sample_stride(rt_size, size) == stride
     renderer = renderers("default")
-    renderer.draw(SIZE)
+    renderer.draw(size)
     baseline = BandwidthBaseline(ctx)
     baseline.run(renderer.targets, rt_size)
     depth = read_depth(renderer.targets.depth)
     # The texel under each RT texel's centre, the rule of screen.glsl in integers.
-    rows = ((2 * np.arange(rt_size[1]) + 1) * SIZE[1]) // (2 * rt_size[1])
-    columns = ((2 * np.arange(rt_size[0]) + 1) * SIZE[0]) // (2 * rt_size[0])
+    rows = ((2 * np.arange(rt_size[1]) + 1) * size[1]) // (2 * rt_size[1])
+    columns = ((2 * np.arange(rt_size[0]) + 1) * size[0]) // (2 * rt_size[0])
     expected = depth[np.ix_(rows, columns)].view(np.uint32)
     np.testing.assert_array_equal(read_uint(baseline.output), expected)
     assert (expected != 0).any() and (expected == 0).any()  # both geometry and background under it

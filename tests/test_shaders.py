@@ -26,8 +26,8 @@ def test_include_expands_once_and_defines_follow_version():
     assert "#include" not in source
 
 
-SSPR_VARIANTS = [Layout((1, 1), encoding, storage, full_size).defines()
-                 for encoding, storage, full_size in itertools.product(ENCODINGS, PROJECTION_BUFFERS, (False, True))]
+SSPR_VARIANTS = [Layout((1, 1), encoding, storage, stride).defines()
+                 for encoding, storage, stride in itertools.product(ENCODINGS, PROJECTION_BUFFERS, (0, 1, 2))]
 
 
 @pytest.mark.parametrize("sspr_variant", SSPR_VARIANTS, ids=lambda defines: ",".join(map(str, defines.values())))

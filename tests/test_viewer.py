@@ -261,11 +261,13 @@ def test_views_the_method_lacks_fall_back_to_the_final_image(viewer):
 
 def test_resizing_many_times_keeps_the_gpu_objects_constant(viewer, ctx, monkeypatch):
     ledger = GpuLedger(ctx, monkeypatch)
-    for rt_scale in (1, 2):  # the SSPR's shaders for a full-size RT and for a smaller one, compiled once
+    # The SSPR's shaders for each RT scale's sample stride (320x200 is a multiple of each) and for
+    # a size that no scale divides, compiled once; every kind of target, made once.
+    for rt_scale, size in ((1, (320, 200)), (2, (320, 200)), (4, (320, 200)), (8, (320, 200)), (2, (321, 200))):
         viewer.state.set("rt_scale", rt_scale)
-        for mode in ("hash", "error", "final"):  # every kind of target, made once
+        for mode in ("hash", "error", "final"):
             viewer.state.set_mode(mode)
-            draw(viewer, (320, 200))
+            draw(viewer, size)
     first = ledger.unreleased()
     rng = np.random.default_rng(1)
     for _ in range(25):

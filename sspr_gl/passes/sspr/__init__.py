@@ -34,7 +34,7 @@ from .pick import PickPass
 from .project import ProjectPass, mirror_defines, mirror_uniforms
 from .quads import QuadsPass
 from .resolve import ResolvePass
-from .targets import EMPTY_HASH, Layout, SSPRTargets, decode_exact_sources, decode_sources, rt_size
+from .targets import EMPTY_HASH, Layout, SSPRTargets, decode_exact_sources, decode_sources, rt_size, sample_stride
 from .temporal import History, TemporalPass, history_size
 
 __all__ = ["SSPR", "SSPRTargets", "decode_exact_sources", "decode_sources", "rt_size"]
@@ -63,7 +63,7 @@ class SSPR:
     def run(self, frame: FrameTargets, view: FrameView, params: Params, timer) -> moderngl.Texture:
         size = rt_size(frame.size, params.rt_scale, params.encoding)
         keeps_history = params.temporal_history > 0.0
-        layout = Layout(size, params.encoding, params.projection_buffer, full_size=size == frame.size,
+        layout = Layout(size, params.encoding, params.projection_buffer, sample_stride(size, frame.size),
                         history=history_size(params, size, frame.size) if keeps_history else None)
         targets = remade(self.targets, layout, lambda layout: SSPRTargets(self.ctx, layout),
                          made_for=lambda targets: targets.layout)
@@ -81,7 +81,7 @@ class SSPR:
         self.projected = None
         if view.sees_mirror:
             defines = mirror_defines(params)
-            uniforms = mirror_uniforms(view, params, layout.size, sampling)
+            uniforms = mirror_uniforms(view, params, layout, sampling)
             self.projected = (frame, defines, uniforms)
             with timer.measure("sspr_project"):
                 self.project.run(frame, self.targets, defines, uniforms)

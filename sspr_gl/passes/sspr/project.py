@@ -16,7 +16,7 @@ from ...view import FrameView
 from ..compute import ShaderVariants, dispatch
 from ..targets import FrameTargets
 from .resolve import CENTRES, Sampling
-from .targets import SSPRTargets
+from .targets import Layout, SSPRTargets
 
 # A source this close to the plane, in RT texel footprints at its distance, is taken to be on it:
 # its mirror image lies within a tenth of a texel of itself, so it could only reflect onto itself
@@ -38,8 +38,9 @@ def mirror_defines(params: Params) -> dict[str, int]:
     return {"SILHOUETTE_SEARCH": int(params.silhouette_search > 0)}
 
 
-def mirror_uniforms(view: FrameView, params: Params, rt_size: tuple[int, int], sampling: Sampling = CENTRES) -> dict:
+def mirror_uniforms(view: FrameView, params: Params, layout: Layout, sampling: Sampling = CENTRES) -> dict:
     """What glsl/sspr_mirror.glsl reads: Project and Pick set the same."""
+    rt_size = layout.size
     footprint_per_distance = 2.0 / (view.clip_from_eye[1, 1] * rt_size[1])  # clip_from_eye[1, 1] = 1 / tan(fov / 2)
     return {
         "mirror_clip_from_ndc": upload_matrix(view.mirror_clip_from_ndc),
@@ -51,7 +52,7 @@ def mirror_uniforms(view: FrameView, params: Params, rt_size: tuple[int, int], s
         "lr_stretch_intensity": params.lr_stretch_intensity,
         "min_height_per_distance": SELF_REFLECTION_FOOTPRINTS * footprint_per_distance,
         "max_depth_step": CONTINUITY_FOOTPRINTS * footprint_per_distance,
-        "sample_offset": sampling.offset,
+        **layout.sampling_uniforms(sampling.offset),
         "target_shift": sampling.target_shift(rt_size, view.size),
         **({"silhouette_search": params.silhouette_search} if params.silhouette_search > 0 else {}),
     }

@@ -68,7 +68,8 @@ class ResolvePass:
         surface_read = params.color_read == "surface"
         shader = self.shaders({**targets.layout.defines(), "SURFACE_READ": int(surface_read)})
         set_uniforms(shader, {"rt_size": targets.size, "fade_vertical": params.fade_vertical,
-                              "fade_horizontal": params.fade_horizontal, "sample_offset": sampling.offset,
+                              "fade_horizontal": params.fade_horizontal,
+                              **targets.layout.sampling_uniforms(sampling.offset),
                               "samples_jittered": sampling.jittered, **winner_uniforms(view),
                               **(surface_read_uniforms(params, mirror) if surface_read else {})})
         if surface_read:

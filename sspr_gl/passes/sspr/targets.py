@@ -21,14 +21,19 @@ MAX_RT_SIDE = {"seed": 4096, "exact": 65536}
 @dataclass(frozen=True)
 class Layout:
     """What the SSPR's targets are for a frame: RT size (w, h), encoding and storage of the
-    projection buffer, whether the RT is the full size (its sources are then neighbouring
-    full-size texels), and the size of the temporal history where one is kept (the RT's, or the
-    frame's with temporal upsampling: temporal.py)."""
+    projection buffer, the sample stride (sample_stride()), and the size of the temporal history
+    where one is kept (the RT's, or the frame's with temporal upsampling: temporal.py)."""
     size: tuple[int, int]
     encoding: str  # params.ENCODINGS
     storage: str   # params.PROJECTION_BUFFERS
-    full_size: bool = False
+    sample_stride: int = 0
     history: tuple[int, int] | None = None
+
+    @property
+    def full_size(self) -> bool:
+        """Whether the RT is the frame: its sources are then neighbouring full-size texels, and
+        nothing jitters them."""
+        return self.sample_stride == 1
 
     @property
     def layers(self) -> int:
@@ -40,7 +45,20 @@ class Layout:
 
     def defines(self) -> dict[str, int]:
         """What the SSPR passes are compiled for (the size is a uniform)."""
-        return {**self.projection_defines(), "RT_IS_FULL_SIZE": int(self.full_size)}
+        return {**self.projection_defines(), "SAMPLE_STRIDE": self.sample_stride}
+
+    def sampling_uniforms(self, offset: tuple[int, int]) -> dict:
+        """The samples' offset (resolve.Sampling) for a shader compiled with defines(): none
+        where the RT is the frame, whose shaders do not read it."""
+        return {} if self.full_size else {"sample_offset": offset}
+
+
+def sample_stride(rt_size: tuple[int, int], frame_size: tuple[int, int]) -> int:
+    """The RT scale where it divides the frame's size on both axes (1: the RT is the frame),
+    else 0. Where it does, the shaders find the full-size texel under an RT texel without a
+    division, and no jittered sample leaves the screen (glsl/screen.glsl)."""
+    scale = frame_size[0] // rt_size[0]
+    return scale if (rt_size[0] * scale, rt_size[1] * scale) == tuple(frame_size) else 0
 
 
 def rt_size(size: tuple[int, int], rt_scale: int, encoding: str) -> tuple[int, int]:

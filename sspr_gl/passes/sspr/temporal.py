@@ -138,9 +138,9 @@ class TemporalPass:
         """Blend into targets.blended and swap it with targets.history. With no previous view the
         blend is this frame's reflection alone."""
         layout = targets.layout
-        shader = self.shaders({**layout.projection_defines(), "RECORD_REJECTION": int(targets.rejection is not None)})
+        shader = self.shaders({**layout.defines(), "RECORD_REJECTION": int(targets.rejection is not None)})
         set_uniforms(shader, {
-            "rt_size": targets.size, **winner_uniforms(view), "sample_offset": sampling.offset,
+            "rt_size": targets.size, **winner_uniforms(view), **layout.sampling_uniforms(sampling.offset),
             "mirror_clip_from_ndc": upload_matrix(view.mirror_clip_from_ndc),
             "history_clip_from_ndc": upload_matrix(view.history_clip_from_ndc(previous or view)),
             "history_weight": params.temporal_history if previous is not None else 0.0,
