@@ -39,7 +39,10 @@
 // uniform between none and the whole texel, and the sample anywhere in it, a point a fraction d
 // of a step from the sample is inside with probability (1 - d) - d ln(1 / d), which is over one
 // half only below d = 0.19, so its sides away from the nearer surface reach that far (half way
-// they made its mirrored quadrilateral a step wide over what lies beside it).
+// they made its mirrored quadrilateral a step wide over what lies beside it). Where such a side
+// hides a reflecting surface and the silhouette walk finds a step along it (a strip of a column
+// that goes on behind a nearer one, its edge slanting), the step places the edge as it does
+// elsewhere, and that is taken instead.
 //
 // The code keeps the 3x3 neighbourhood in named variables, not arrays: a compiler may put an
 // array that loops index in memory, which costs a software rasterizer more than all the math.
@@ -227,7 +230,9 @@ bool silhouette_ends(ivec2 at, ivec2 across, ivec2 rt_size, ivec2 full_size, ino
 // (one loop, not two: a software rasterizer pays for every loop at every source) while it keeps
 // between the same two columns of samples; the edge is the line from the run's middle (half way)
 // to the middle of the step at either end of it, half way toward an end without a step.
-vec2 silhouette_reach(ivec2 source, ivec2 across, ivec2 along, float depth, ivec2 rt_size, ivec2 full_size) {
+// `stepped`: whether either end has a step.
+vec2 silhouette_reach(ivec2 source, ivec2 across, ivec2 along, float depth, ivec2 rt_size, ivec2 full_size,
+                      out bool stepped) {
     float back = -1.0, ahead = -1.0;
     float back_end = float(silhouette_search) + 0.5, ahead_end = back_end;
     float back_depth = depth, ahead_depth = depth;
@@ -242,6 +247,7 @@ vec2 silhouette_reach(ivec2 source, ivec2 across, ivec2 along, float depth, ivec
             back_end = float(k) - 0.5;
         }
     }
+    stepped = ahead >= 0.0 || back >= 0.0;
     float middle = 0.5 * (ahead_end - back_end);
     vec2 reach;
     for (int corner = 0; corner < 2; ++corner) {
@@ -401,10 +407,19 @@ bool mirror_footprint(ivec2 source, ivec2 rt_size, out float height, out vec2 c0
         // continues, half way (the shared corners' place, where the cell could not give it).
         vec2 right = vec2(x11 ? HALF_WAY : side_reach(n11, n21)), left = vec2(x01 ? HALF_WAY : side_reach(n11, n01));
         vec2 up = vec2(y11 ? HALF_WAY : side_reach(n11, n12)), down = vec2(y10 ? HALF_WAY : side_reach(n11, n10));
+        // A sliver beside a nearer surface (see the header): its sides away from that surface
+        // reach SLIVER_REACH.
+        bool x_sliver = !x_known && (nearer(n11, n21) || nearer(n11, n01));
+        bool y_sliver = !y_known && (nearer(n11, n12) || nearer(n11, n10));
+        if (x_sliver && !nearer(n11, n21)) right = vec2(SLIVER_REACH);
+        if (x_sliver && !nearer(n11, n01)) left = vec2(SLIVER_REACH);
+        if (y_sliver && !nearer(n11, n12)) up = vec2(SLIVER_REACH);
+        if (y_sliver && !nearer(n11, n10)) down = vec2(SLIVER_REACH);
 #if SILHOUETTE_SEARCH
         // One silhouette a source at most (one loop: see silhouette_reach): the first side that
         // hides a reflecting surface, else the first over the background (on the RT), where the
-        // edge may only reach farther than half way (see the header).
+        // edge may only reach farther than half way (see the header). A sliver's side keeps its
+        // reach unless the walk found a step to place its edge by, and over the background always.
         int hiding = !x11 && hides_reflecting(n11, n21, vec2(xs.z, ys.y)) ? 0
                    : !x01 && hides_reflecting(n11, n01, vec2(xs.x, ys.y)) ? 1
                    : !y11 && hides_reflecting(n11, n12, vec2(xs.y, ys.z)) ? 2
@@ -416,22 +431,19 @@ bool mirror_footprint(ivec2 source, ivec2 rt_size, out float height, out vec2 c0
         }
         if (hiding >= 0) {
             ivec2 across = hiding == 0 ? ivec2(1, 0) : hiding == 1 ? ivec2(-1, 0) : hiding == 2 ? ivec2(0, 1) : ivec2(0, -1);
-            vec2 reach = silhouette_reach(source, across, ivec2(across.y != 0, across.x != 0), depth, rt_size, full_size);
+            bool stepped;
+            vec2 reach = silhouette_reach(source, across, ivec2(across.y != 0, across.x != 0), depth, rt_size, full_size,
+                                          stepped);
             if (over_background) reach = max(reach, vec2(HALF_WAY));
-            if (hiding == 0) right = reach;
-            else if (hiding == 1) left = reach;
-            else if (hiding == 2) up = reach;
-            else down = reach;
+            bool sliver = hiding < 2 ? x_sliver : y_sliver;
+            if (!sliver || (stepped && !over_background)) {
+                if (hiding == 0) right = reach;
+                else if (hiding == 1) left = reach;
+                else if (hiding == 2) up = reach;
+                else down = reach;
+            }
         }
 #endif
-        // A sliver beside a nearer surface (see the header): its sides away from that surface
-        // reach SLIVER_REACH.
-        bool x_sliver = !x_known && (nearer(n11, n21) || nearer(n11, n01));
-        bool y_sliver = !y_known && (nearer(n11, n12) || nearer(n11, n10));
-        if (x_sliver && !nearer(n11, n21)) right = vec2(SLIVER_REACH);
-        if (x_sliver && !nearer(n11, n01)) left = vec2(SLIVER_REACH);
-        if (y_sliver && !nearer(n11, n12)) up = vec2(SLIVER_REACH);
-        if (y_sliver && !nearer(n11, n10)) down = vec2(SLIVER_REACH);
         if (!shared0) c0 = centre - left.x * step_x - down.x * step_y;
         if (!shared1) c1 = centre + right.x * step_x - down.y * step_y;
         if (!shared2) c2 = centre + right.y * step_x + up.y * step_y;

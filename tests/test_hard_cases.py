@@ -118,6 +118,14 @@ def test_an_edge_on_side_covers_no_more_than_its_sample_says(results, encoding):
 
 
 @pytest.mark.parametrize("encoding", ENCODINGS)
+def test_a_strip_between_columns_takes_its_edge_from_the_walk(results, encoding):
+    """A far column one sample wide between a farther column and a nearer one: its side toward the
+    farther one reached only a sliver's width, so its mirrored edge fell short of texels the main
+    view saw (5.0 dB under the ceiling on llvmpipe); placed by the silhouette walk's steps, 3.1."""
+    assert results["a column's strip between a farther and a nearer one", encoding]["gap_db"] <= 4.0
+
+
+@pytest.mark.parametrize("encoding", ENCODINGS)
 def test_a_world_far_from_the_origin_reflects_as_one_at_it(results, encoding):
     """At y = 10^5 float32 keeps vertex positions to 2^-7 units, so the scene itself is not the same
     to the last bit there: the planar reference's own texels change by a few. The SSPR may change

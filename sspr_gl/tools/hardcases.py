@@ -201,6 +201,11 @@ CASES = [
          Camera(position=(0.72, 2.37, 6.46), target=(0.0, 0.66, 0.0)), params=dict(metrics.NOTHING_HIDDEN),
          why="the shipped default scene: the red box's side is one sample wide between the background and its front, "
              "its width inside the texel unknown"),
+    Case("a column's strip between a farther and a nearer one", "hall",
+         Camera(position=(-3.45, 1.93, 8.31), target=(0.0, 1.48, 0.0)), size=(640, 360),
+         params=dict(metrics.NOTHING_HIDDEN),
+         why="the shipped hall: a far column shows one sample wide between a farther column and a nearer one, its "
+             "slanting edge placed by the silhouette walk's steps, not by a sliver's width"),
     Case("LR stretch strongest", box_and_wall(), params={"lr_stretch_threshold": 0.0, "lr_stretch_intensity": 8.0},
          why="the stretch's high extreme: it smears"),
 ]
