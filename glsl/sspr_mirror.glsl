@@ -206,6 +206,16 @@ bool covers(vec2 c0, vec2 c1, vec2 c2, vec2 c3, vec2 point) {
 
 #if SILHOUETTE_SEARCH
 uniform int silhouette_search;
+// WALK_REACH: where a silhouette's reach comes from. 0: the walk. 1: the walk, kept per source for
+// Pick (the exact encoding's Project). 2: what Project kept (the exact encoding's Pick and the
+// dump's quadrilaterals): the walk is most of a silhouette source's cost, which Pick would pay
+// twice. It is kept in half floats, which Project then uses too, so that both place the corners
+// alike, to the bit.
+#if WALK_REACH == 1
+layout(rg16f, binding = IMAGE_WALK_REACH) uniform writeonly image2D walk_reach;  // RT size
+#elif WALK_REACH == 2
+layout(rg16f, binding = IMAGE_WALK_REACH) uniform readonly image2D walk_reach;
+#endif
 // One step of following a silhouette along its run: true where the run ends at `at`, with the
 // reach there in steps across (0 where the surface steps back a texel, the edge crossing the last
 // sample's column; 1 where it steps out a texel; -1 where it ends, a corner). `previous` is the
@@ -430,18 +440,26 @@ bool mirror_footprint(ivec2 source, ivec2 rt_size, out float height, out vec2 c0
                    : !y11 && above_in && is_background(n12.z) ? 2 : !y10 && below_in && is_background(n10.z) ? 3 : -1;
         }
         if (hiding >= 0) {
+#if WALK_REACH == 2
+            vec2 side = imageLoad(walk_reach, source).xy;
+#else
             ivec2 across = hiding == 0 ? ivec2(1, 0) : hiding == 1 ? ivec2(-1, 0) : hiding == 2 ? ivec2(0, 1) : ivec2(0, -1);
             bool stepped;
             vec2 reach = silhouette_reach(source, across, ivec2(across.y != 0, across.x != 0), depth, rt_size, full_size,
                                           stepped);
             if (over_background) reach = max(reach, vec2(HALF_WAY));
             bool sliver = hiding < 2 ? x_sliver : y_sliver;
-            if (!sliver || (stepped && !over_background)) {
-                if (hiding == 0) right = reach;
-                else if (hiding == 1) left = reach;
-                else if (hiding == 2) up = reach;
-                else down = reach;
-            }
+            vec2 side = hiding == 0 ? right : hiding == 1 ? left : hiding == 2 ? up : down;
+            if (!sliver || (stepped && !over_background)) side = reach;
+#if WALK_REACH == 1
+            side = unpackHalf2x16(packHalf2x16(side));
+            imageStore(walk_reach, source, vec4(side, 0.0, 0.0));
+#endif
+#endif
+            if (hiding == 0) right = side;
+            else if (hiding == 1) left = side;
+            else if (hiding == 2) up = side;
+            else down = side;
         }
 #endif
         if (!shared0) c0 = centre - left.x * step_x - down.x * step_y;

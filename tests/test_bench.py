@@ -55,7 +55,9 @@ def test_quick_bench_writes_report_results_and_plots(tmp_path):
         texels = row["rt_size"][0] * row["rt_size"][1]
         # Two half-float RGBA, two half floats of samples (at RT size: the bench upsamples no history).
         history = [texels * 8] * 2 + [texels * 2] * 2 if row["settings"].get("temporal_history") else []
-        assert [m["bytes"] for m in row["memory"]["method"]] == [texels * 4 * layers, texels * 4, *history]
+        walk_reach = [texels * 4] if layers == 2 else []  # the exact encoding's, for Pick: two half floats
+        assert ([m["bytes"] for m in row["memory"]["method"]]
+                == [texels * 4 * layers, texels * 4, *walk_reach, *history])
         assert sum(m["bytes"] for m in row["memory"]["frame"]) == 48 * 32 * 8
     [crossover] = data["crossover"]
     assert crossover["size"] == [48, 32] and crossover["triangles"] == [triangles[0], triangles[-1]]

@@ -38,7 +38,8 @@ def test_frames_make_no_gpu_objects(renderers, creations):
 
 
 @pytest.mark.parametrize("change, made", [
-    ({"encoding": "exact"}, ["compute_shader"] * 3 + ["texture", "texture_array"]),
+    # Project, Pick and Resolve; the walk's reach Project keeps for Pick, the reflection, two layers
+    ({"encoding": "exact"}, ["compute_shader"] * 3 + ["texture", "texture", "texture_array"]),
     ({"projection_buffer": "ssbo"}, ["buffer"] + ["compute_shader"] * 2 + ["texture"]),
 ])
 def test_an_sspr_variant_compiles_and_allocates_once(ctx, creations, change, made):

@@ -42,19 +42,24 @@ def _bytes(rows):
     return {row["name"]: row["bytes"] for row in rows}
 
 
-@pytest.mark.parametrize(("settings", "projection_bytes"), [
-    ({"rt_scale": 2}, 25 * 16 * 4),
-    ({"rt_scale": 2, "encoding": "exact"}, 25 * 16 * 4 * 2),
-    ({"rt_scale": 2, "projection_buffer": "ssbo"}, 25 * 16 * 4),
-    ({"rt_scale": 4, "encoding": "exact"}, 13 * 8 * 4 * 2),
+@pytest.mark.parametrize(("settings", "projection_bytes", "walk_reach"), [
+    ({"rt_scale": 2}, 25 * 16 * 4, False),
+    ({"rt_scale": 2, "encoding": "exact"}, 25 * 16 * 4 * 2, True),
+    ({"rt_scale": 2, "encoding": "exact", "silhouette_search": 0}, 25 * 16 * 4 * 2, False),
+    ({"rt_scale": 2, "projection_buffer": "ssbo"}, 25 * 16 * 4, False),
+    ({"rt_scale": 4, "encoding": "exact"}, 13 * 8 * 4 * 2, True),
 ])
-def test_sspr_memory_is_its_projection_layers_and_reflection_at_rt_size(renderers, settings, projection_bytes):
+def test_sspr_memory_is_its_projection_layers_and_reflection_at_rt_size(renderers, settings, projection_bytes,
+                                                                        walk_reach):
+    """And, where Pick would walk the silhouettes again, the walk's reach Project keeps for it (two
+    half floats per RT texel)."""
     renderer = renderers("default")
     params = renderer.scene.params.replace(method="sspr", **settings)
     renderer.draw(SIZE, params)
     memory = memory_of(renderer, "sspr")
     rt_texels = math.ceil(SIZE[0] / settings["rt_scale"]) * math.ceil(SIZE[1] / settings["rt_scale"])
-    assert _bytes(memory["method"]) == {"targets.projection": projection_bytes, "targets.reflection": rt_texels * 4}
+    assert _bytes(memory["method"]) == {"targets.projection": projection_bytes, "targets.reflection": rt_texels * 4,
+                                        **({"targets.walk_reach": rt_texels * 4} if walk_reach else {})}
     assert _bytes(memory["frame"]) == {"color": 50 * 31 * 4, "depth": 50 * 31 * 4}  # RGBA8, 32-bit float
 
 

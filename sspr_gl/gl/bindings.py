@@ -28,6 +28,7 @@ class ImageUnit(IntEnum):
     OUTPUT = 1         # a compute pass's result image
     OUTPUT_EXTRA = 2   # a second result image of the same pass
     OUTPUT_THIRD = 3   # a third result image of the same pass
+    WALK_REACH = 4     # the SSPR silhouette walk's reach per source, Project's for Pick (exact encoding)
 
 
 class StorageBinding(IntEnum):

@@ -34,7 +34,16 @@ from .pick import PickPass
 from .project import ProjectPass, mirror_defines, mirror_uniforms
 from .quads import QuadsPass
 from .resolve import ResolvePass
-from .targets import EMPTY_HASH, Layout, SSPRTargets, decode_exact_sources, decode_sources, rt_size, sample_stride
+from .targets import (
+    EMPTY_HASH,
+    Layout,
+    SSPRTargets,
+    decode_exact_sources,
+    decode_sources,
+    rt_size,
+    sample_stride,
+    walk_reach,
+)
 from .temporal import History, TemporalPass, history_size
 
 __all__ = ["SSPR", "SSPRTargets", "decode_exact_sources", "decode_sources", "rt_size"]
@@ -64,7 +73,7 @@ class SSPR:
         size = rt_size(frame.size, params.rt_scale, params.encoding)
         keeps_history = params.temporal_history > 0.0
         layout = Layout(size, params.encoding, params.projection_buffer, sample_stride(size, frame.size),
-                        history=history_size(params, size, frame.size) if keeps_history else None)
+                        walk_reach(params), history=history_size(params, size, frame.size) if keeps_history else None)
         targets = remade(self.targets, layout, lambda layout: SSPRTargets(self.ctx, layout),
                          made_for=lambda targets: targets.layout)
         if targets is not self.targets:

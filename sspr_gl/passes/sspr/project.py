@@ -8,7 +8,7 @@ Writes: layer 0 of targets.projection, by atomic min of each source's key into t
 
 import moderngl
 
-from ...gl.bindings import TextureUnit
+from ...gl.bindings import ImageUnit, TextureUnit
 from ...gl.context import upload_matrix
 from ...gl.uniforms import set_uniforms
 from ...params import Params
@@ -60,13 +60,20 @@ def mirror_uniforms(view: FrameView, params: Params, layout: Layout, sampling: S
 
 class ProjectPass:
     shader_file = "sspr_project.comp"
+    keeps_walk = True  # where the layout keeps the silhouette walk's reach: it writes it (Pick reads it)
 
     def __init__(self, ctx: moderngl.Context):
         self.shaders = ShaderVariants(ctx, self.shader_file)
 
     def run(self, frame: FrameTargets, targets: SSPRTargets, defines: dict, uniforms: dict):
-        shader = self.shaders({**targets.layout.defines(), **defines})
-        set_uniforms(shader, {"rt_size": targets.size, **uniforms})
+        layout = targets.layout
+        walk_reach = (1 if self.keeps_walk else 2) if layout.walk_reach else 0
+        shader = self.shaders({**layout.defines(), **defines, "WALK_REACH": walk_reach})
+        # Reading the kept reach, the shader walks nowhere: it has no search length.
+        set_uniforms(shader, {"rt_size": targets.size, **uniforms},
+                     optional=frozenset({"silhouette_search"}) if walk_reach == 2 else frozenset())
         frame.depth.use(TextureUnit.SCENE_DEPTH)
         targets.bind_projection()
+        if layout.walk_reach:
+            targets.walk_reach.bind_to_image(ImageUnit.WALK_REACH, read=not self.keeps_walk, write=self.keeps_walk)
         dispatch(shader, targets.size)

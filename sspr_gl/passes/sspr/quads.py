@@ -1,6 +1,7 @@
 """SSPR quadrilaterals, for the dump only (glsl/sspr_quads.comp).
 
-Reads: what Project reads (the full-size scene depth; the view and parameters as its uniforms).
+Reads: what Pick reads of Project's inputs and outputs (the full-size scene depth, the silhouette
+       walk's reach where Project kept it; the view and parameters as Project's uniforms).
 Writes: a storage buffer made for one read-back and released: per source, whether its mirrored
         quadrilateral covers anything, its height above the plane and the quadrilateral's corners
         in target texels, exactly as Project placed them.
@@ -21,6 +22,7 @@ class QuadsPass(ProjectPass):
     """Runs over the same sources with the same inputs as Project (as Pick does); only its shader
     and what it writes differ."""
     shader_file = "sspr_quads.comp"
+    keeps_walk = False  # it reads the walk's reach Project kept, as Pick does
 
     def read(self, frame: FrameTargets, targets: SSPRTargets, defines: dict, uniforms: dict) -> dict[str, np.ndarray]:
         """The dump's arrays of every source's quadrilateral, with Project's defines and uniforms."""

@@ -21,12 +21,14 @@ MAX_RT_SIDE = {"seed": 4096, "exact": 65536}
 @dataclass(frozen=True)
 class Layout:
     """What the SSPR's targets are for a frame: RT size (w, h), encoding and storage of the
-    projection buffer, the sample stride (sample_stride()), and the size of the temporal history
-    where one is kept (the RT's, or the frame's with temporal upsampling: temporal.py)."""
+    projection buffer, the sample stride (sample_stride()), whether Project keeps the silhouette
+    walk's reach for Pick (walk_reach()), and the size of the temporal history where one is kept
+    (the RT's, or the frame's with temporal upsampling: temporal.py)."""
     size: tuple[int, int]
     encoding: str  # params.ENCODINGS
     storage: str   # params.PROJECTION_BUFFERS
     sample_stride: int = 0
+    walk_reach: bool = False
     history: tuple[int, int] | None = None
 
     @property
@@ -59,6 +61,12 @@ def sample_stride(rt_size: tuple[int, int], frame_size: tuple[int, int]) -> int:
     division, and no jittered sample leaves the screen (glsl/screen.glsl)."""
     scale = frame_size[0] // rt_size[0]
     return scale if (rt_size[0] * scale, rt_size[1] * scale) == tuple(frame_size) else 0
+
+
+def walk_reach(params) -> bool:
+    """Whether Project keeps the silhouette walk's reach per source: where a second pass over the
+    sources (the exact encoding's Pick) would walk again."""
+    return params.encoding == "exact" and params.silhouette_search > 0
 
 
 def rt_size(size: tuple[int, int], rt_scale: int, encoding: str) -> tuple[int, int]:
@@ -99,6 +107,8 @@ class SSPRTargets:
         else:
             self.projection = ctx.texture_array((width, height, layout.layers), 1, dtype="u4")  # r32ui
         self.reflection = reflection_texture(ctx, layout.size)
+        if layout.walk_reach:
+            self.walk_reach = ctx.texture(layout.size, 2, dtype="f2")  # rg16f: glsl/sspr_mirror.glsl
         if layout.history is not None:
             # Half floats: a blend of weight w stalls at 0.5 / (1 - w) steps of its storage, which
             # in 8 bits would be ten levels at w = 0.95.
