@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import contextlib
 import cProfile
+import gc
 import pstats
 import statistics
 import time
@@ -168,12 +169,22 @@ def cpu_side_per_frame(draw, frames: int) -> dict:
     profiler's overhead makes it an upper bound, and so do the software renderer's threads where
     they share the CPU with it. Also counts the function calls per frame (which no contention
     changes: the same at every size when no Python work scales with pixels) and the moderngl
-    calls that make a GPU object or compile a shader."""
+    calls that make a GPU object or compile a shader. The garbage collector is run before and held
+    off during the frames: a collection inside them runs the finalizers of whatever earlier code
+    left behind (moderngl's objects release themselves in Python), which is not this frame's work
+    and would make the count differ from run to run."""
+    gc.collect()
+    collecting = gc.isenabled()
+    gc.disable()
     profile = cProfile.Profile()
     profile.enable()
-    for _ in range(frames):
-        draw()
-    profile.disable()
+    try:
+        for _ in range(frames):
+            draw()
+    finally:
+        profile.disable()
+        if collecting:
+            gc.enable()
     total_s = gl_s = 0.0
     calls_made = made = compiled = 0
     for (file, _, function), (_, calls, own_s, _, _) in pstats.Stats(profile).stats.items():
