@@ -13,7 +13,7 @@ bool is_background(float depth) {
 // SAMPLE_STRIDE (sspr/targets.py): the RT scale where it divides the screen's size on both axes
 // (1: the RT is the screen), else 0. Where it does, the texel under an RT texel's centre is found
 // without a division: a CPU has no vector integer division, so a software rasterizer divides lane
-// by lane, and Resolve read 1.6 times slower for it.
+// by lane at every read of a sample (docs/design.md, Levers tried).
 #ifndef SAMPLE_STRIDE
 #define SAMPLE_STRIDE 0
 #endif

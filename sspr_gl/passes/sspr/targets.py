@@ -10,6 +10,7 @@ import numpy as np
 
 from ...errors import UserError
 from ...gl.bindings import ImageUnit, StorageBinding
+from ...params import Params
 from ..targets import reflection_texture, scaled_size
 
 EMPTY_HASH = 0xFFFFFFFF
@@ -32,12 +33,6 @@ class Layout:
     history: tuple[int, int] | None = None
 
     @property
-    def full_size(self) -> bool:
-        """Whether the RT is the frame: its sources are then neighbouring full-size texels, and
-        nothing jitters them."""
-        return self.sample_stride == 1
-
-    @property
     def layers(self) -> int:
         return 2 if self.encoding == "exact" else 1
 
@@ -51,8 +46,8 @@ class Layout:
 
     def sampling_uniforms(self, offset: tuple[int, int]) -> dict:
         """The samples' offset (resolve.Sampling) for a shader compiled with defines(): none
-        where the RT is the frame, whose shaders do not read it."""
-        return {} if self.full_size else {"sample_offset": offset}
+        where the RT is the frame (stride 1: nothing jitters), whose shaders do not read it."""
+        return {} if self.sample_stride == 1 else {"sample_offset": offset}
 
 
 def sample_stride(rt_size: tuple[int, int], frame_size: tuple[int, int]) -> int:
@@ -63,7 +58,7 @@ def sample_stride(rt_size: tuple[int, int], frame_size: tuple[int, int]) -> int:
     return scale if (rt_size[0] * scale, rt_size[1] * scale) == tuple(frame_size) else 0
 
 
-def walk_reach(params) -> bool:
+def walk_reach(params: Params) -> bool:
     """Whether Project keeps the silhouette walk's reach per source: where a second pass over the
     sources (the exact encoding's Pick) would walk again."""
     return params.encoding == "exact" and params.silhouette_search > 0
