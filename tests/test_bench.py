@@ -36,6 +36,7 @@ def test_quick_bench_writes_report_results_and_plots(tmp_path):
     assert [(row["label"], row["path"]) for row in data["motion"]] == [
         (setting["label"], path) for setting in MOTION_CONFIGS for path in motion.PATHS]
     assert all(row["flicker"] > 0 and row["rmse_floor"] > 0 for row in data["motion"])  # every path moves
+    assert all(row["flicker_antialiased"] > 0 and row["rmse_floor_antialiased"] > 0 for row in data["motion"])
     assert all(("rmse_after_cut" in row) == (row["path"] == "cut") for row in data["motion"])
 
     # Nothing hidden: every method but the truth, at the first size, with the hiding settings off.

@@ -118,6 +118,26 @@ def test_upsampling_flickers_less_than_a_history_at_the_rt_size(renderers):
     assert at["on"]["rmse_floor"] <= at["off"]["rmse_floor"]
 
 
+def test_against_an_antialiased_reference_a_history_at_rt_scale_1_flickers_less(renderers):
+    """The aliased reference's edges snap from pixel to pixel as the camera moves, as the SSPR's do
+    at RT scale 1, so a history that smooths them is counted as flicker against it. Against the
+    reference supersampled 2x2 (motion.PathTruth's antialiased), the edges a history smooths are
+    what the truth shows: along a dolly of the shipped hall (long column edges) it flickers less
+    than no history (15 % less on llvmpipe). The reference itself, steady against its own frames,
+    is not against the antialiased ones: that is the aliasing."""
+    renderer = renderers("hall")
+    size, frames = (320, 180), 10
+    truth = motion.PathTruth.of(renderer, size, renderer.scene.params.replace(method="planar"), "dolly", frames,
+                                antialiased=True)
+    without, with_it = (motion.measure(renderer, size, renderer.scene.params.replace(rt_scale=1, temporal_history=w),
+                                       "dolly", frames, truth=truth) for w in (0.0, 0.8))
+    assert with_it["flicker_antialiased"] < 0.95 * without["flicker_antialiased"]
+    assert with_it["rmse_floor_antialiased"] <= without["rmse_floor_antialiased"]
+    reference = motion.measure(renderer, size, renderer.scene.params.replace(method="planar"), "dolly", frames,
+                               truth=truth)
+    assert reference["flicker"] == 0.0 and reference["flicker_antialiased"] > 0.0
+
+
 def test_a_moved_object_leaves_no_ghost_after_a_few_frames(renderer, ctx):
     params = with_history(renderer, 0.9)
     for _ in range(6):

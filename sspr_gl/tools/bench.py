@@ -217,7 +217,8 @@ def _motion(ctx, plan: Plan, rows: list, step) -> None:
     for scene_name in plan.scenes:
         renderer = Renderer(ctx, load_scene(scene_name))
         truth_params = renderer.scene.params.replace(method="planar")
-        truths = {path: motion.PathTruth.of(renderer, plan.motion_size, truth_params, path, plan.motion_frames)
+        truths = {path: motion.PathTruth.of(renderer, plan.motion_size, truth_params, path, plan.motion_frames,
+                                            antialiased=True)
                   for path in motion.PATHS}
         for config in MOTION_CONFIGS:
             step(f"{scene_name} motion {config['label']}")
@@ -392,12 +393,16 @@ def _motion_section(data: dict) -> list[str]:
              f"per frame) and a cut half-way through a dolly. *Flicker*: the mean over frames and floor pixels of "
              f"|e_t - e_(t-1)|, RGB summed, where e is the final image minus the planar reference's; *RMSE*: the "
              f"mean of each frame's floor RMSE; *after cut*: the floor RMSE of the frame after the cut (a history "
-             f"dropped makes it a fresh frame's). ms: the reflection's, at this size.", ""]
+             f"dropped makes it a fresh frame's); *antialiased*: the same two against the reference drawn at "
+             f"{motion.SUPERSAMPLING}x{motion.SUPERSAMPLING} samples a pixel and box-filtered, which does not count "
+             f"an edge a history smooths as the flicker the aliased reference's snapping edges make of it. "
+             f"ms: the reflection's, at this size.", ""]
     rows = [[row["scene"], row["path"], row["label"], table_number(row["flicker"], 5),
              table_number(row["rmse_floor"], 4), table_number(row.get("rmse_after_cut"), 4),
+             table_number(row.get("flicker_antialiased"), 5), table_number(row.get("rmse_floor_antialiased"), 4),
              table_number(row["reflection_ms"], 2)] for row in data["motion"]]
-    lines += markdown_table(["scene", "path", "setting", "flicker", "RMSE floor", "after cut", "reflection ms"], rows,
-                            numeric_from=3)
+    lines += markdown_table(["scene", "path", "setting", "flicker", "RMSE floor", "after cut", "flicker antialiased",
+                             "RMSE antialiased", "reflection ms"], rows, numeric_from=3)
     return lines + ["![flicker against cost](flicker_vs_cost.png)", ""]
 
 

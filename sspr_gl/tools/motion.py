@@ -10,6 +10,12 @@ close) and, for a method with history, its lag (ghosts). The error of a path is 
 frames of the floor RMSE. A cut's own frame changes the view wholesale, so it counts in neither;
 the frames after it show whether a history was dropped (their error is then a fresh frame's).
 
+The reference is aliased: its edges snap from pixel to pixel as they move, as a method's do at
+RT scale 1, so the two cancel there, and a method that antialiases them (a temporal history
+does) is counted as flickering where it is steadier than the reference. So the same two numbers
+can also be measured against the reference drawn at SUPERSAMPLING times the size on each axis
+and box-filtered down (`antialiased`): the truth a steady picture would show.
+
 The paths start from a scene's camera and move per frame by what a slow or a fast real camera
 would: a dolly sideways (camera and target along the camera's right by DOLLY_STEP of their
 distance), an orbit about the target's vertical, a pan (the camera turning in place) and a cut
@@ -33,6 +39,7 @@ DOLLY_STEP = 0.002        # of the distance to the target, per frame
 ORBIT_DEGREES = 0.5       # per frame
 PAN_DEGREES = 2.0         # per frame: fast, but no cut (temporal.CUT_DEGREES)
 CUT_ORBIT_DEGREES = 60.0  # where the cut jumps to
+SUPERSAMPLING = 2         # the antialiased reference's samples per pixel, on each axis
 
 
 def _right(camera: Camera) -> np.ndarray:
@@ -81,12 +88,14 @@ class PathTruth:
     cameras: list[Camera]
     finals: list[np.ndarray]  # the reference's final image per frame
     floors: list[np.ndarray]  # the floor's pixels per frame
+    antialiased: list[np.ndarray] | None = None  # the supersampled reference's, where it was asked for
 
     @classmethod
     def of(cls, renderer: Renderer, size: tuple[int, int], truth_params: Params, path: str, frames: int,
-           camera: Camera | None = None) -> PathTruth:
+           camera: Camera | None = None, antialiased: bool = False) -> PathTruth:
         """The reference along `path` from `camera` (the scene's by default), drawn with
-        `truth_params` (the planar method, and the floor look the methods are measured with)."""
+        `truth_params` (the planar method, and the floor look the methods are measured with);
+        with `antialiased`, the supersampled reference too (the module's docstring)."""
         cameras = PATHS[path](camera or renderer.scene.camera, frames)
         finals, floors = [], []
         for view_camera in cameras:
@@ -94,7 +103,13 @@ class PathTruth:
             finals.append(reference.final)
             floors.append(metrics.floor_mask(reference.buffers["depth"], reference.view.clip_from_world,
                                              renderer.scene.floor))
-        return cls(path, cameras, finals, floors)
+        smooth = None
+        if antialiased:  # after the frames at the size, so that the targets are made once for each size
+            large = (size[0] * SUPERSAMPLING, size[1] * SUPERSAMPLING)
+            smooth = [renderer.render(large, truth_params, view_camera).final
+                      .reshape(size[1], SUPERSAMPLING, size[0], SUPERSAMPLING, -1).mean(axis=(1, 3))
+                      for view_camera in cameras]
+        return cls(path, cameras, finals, floors, smooth)
 
 
 def measure(renderer: Renderer, size: tuple[int, int], params: Params, path: str, frames: int,
@@ -106,19 +121,29 @@ def measure(renderer: Renderer, size: tuple[int, int], params: Params, path: str
     truth = truth or PathTruth.of(renderer, size, truth_params or params.replace(method="planar"), path, frames,
                                   camera)
     renderer.method(params.method).reset_history()  # a history from an earlier path must not leak into this one
+    finals = [renderer.render(size, params, view_camera).final for view_camera in truth.cameras]
+    measured = _against(finals, truth.finals, truth.floors, path, frames)
+    after = [measured["rmse_per_frame"][index] for index in range(frames) if index - 1 in cut_frames(path, frames)]
+    smooth = {}
+    if truth.antialiased is not None:
+        against_smooth = _against(finals, truth.antialiased, truth.floors, path, frames)
+        smooth = {"flicker_antialiased": against_smooth["flicker"],
+                  "rmse_floor_antialiased": against_smooth["rmse_floor"]}
+    return {"path": path, "frames": frames, **measured, **({"rmse_after_cut": after[0]} if after else {}), **smooth}
+
+
+def _against(finals: list[np.ndarray], references: list[np.ndarray], floors: list[np.ndarray], path: str,
+             frames: int) -> dict:
+    """A path's flicker and error of the frames `finals` against `references` (the module's docstring)."""
     errors, rmse, changes = [], [], []
-    for index, (view_camera, reference, mask) in enumerate(zip(truth.cameras, truth.finals, truth.floors,
-                                                               strict=True)):
-        frame = renderer.render(size, params, view_camera)
-        error = frame.final[..., :3].astype(np.float64) - reference[..., :3]
-        rmse.append(metrics.rmse_psnr(frame.final, reference, mask)[0] or 0.0)
+    for index, (final, reference, mask) in enumerate(zip(finals, references, floors, strict=True)):
+        error = final[..., :3].astype(np.float64) - reference[..., :3]
+        rmse.append(metrics.rmse_psnr(final, reference, mask)[0] or 0.0)
         if errors and index not in cut_frames(path, frames):
             previous_error, previous_mask = errors[-1]
             both = mask & previous_mask
             if both.any():
                 changes.append(float(np.abs(error - previous_error).sum(axis=-1)[both].mean()))
         errors.append((error, mask))
-    after = [rmse[index] for index in range(len(rmse)) if index - 1 in cut_frames(path, frames)]
-    return {"path": path, "frames": frames, "flicker": float(np.mean(changes)) if changes else 0.0,
-            "rmse_floor": float(np.mean(rmse)), "rmse_per_frame": rmse,
-            **({"rmse_after_cut": after[0]} if after else {})}
+    return {"flicker": float(np.mean(changes)) if changes else 0.0, "rmse_floor": float(np.mean(rmse)),
+            "rmse_per_frame": rmse}
