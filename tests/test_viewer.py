@@ -280,6 +280,20 @@ def test_resizing_many_times_keeps_the_gpu_objects_constant(viewer, ctx, monkeyp
     assert ledger.unreleased() == first                   # ...and released every one they replaced
 
 
+def test_remade_sspr_targets_release_every_texture_of_their_layout(viewer, ctx, monkeypatch):
+    """Each layout holds its own textures (the exact encoding's kept walk, a history's pairs); a
+    resize re-makes them and must release all the old ones: itself, not by the collector."""
+    monkeypatch.setattr(ctx, "gc_mode", None)
+    ledger = GpuLedger(ctx, monkeypatch)
+    viewer.state.set("encoding", "exact")
+    viewer.state.set("temporal_history", 0.8)
+    draw(viewer, (320, 200))
+    first = ledger.unreleased()
+    for size in ((160, 100), (320, 200)):  # the same RT scale's stride: no shader to compile
+        draw(viewer, size)
+    assert ledger.unreleased() == first
+
+
 def test_moving_the_follow_target_moves_the_plane_and_makes_no_gpu_object(viewer, ctx, monkeypatch):
     viewer.state.set("follow_target", "gold_torus")
     draw(viewer)

@@ -10,6 +10,7 @@ import numpy as np
 
 from ...errors import UserError
 from ...gl.bindings import ImageUnit, StorageBinding
+from ...gl.memory import RESOURCES
 from ...params import Params
 from ..targets import reflection_texture, scaled_size
 
@@ -144,10 +145,11 @@ class SSPRTargets:
         self.history_samples, self.blended_samples = self.blended_samples, self.history_samples
 
     def release(self):
-        for name in ("projection", "reflection", "history", "blended", "history_samples", "blended_samples",
-                     "rejection"):
-            if getattr(self, name, None) is not None:
-                getattr(self, name).release()
+        """Every texture and buffer held: what the memory report lists (gl/memory.py), whatever the
+        layout made."""
+        for value in vars(self).values():
+            if isinstance(value, RESOURCES):
+                value.release()
 
 
 def _check_fits(ctx: moderngl.Context, layout: Layout) -> None:
