@@ -8,6 +8,7 @@ import pytest
 from mirror_math import footprint_reach, source_images
 
 from sspr_gl.params import ENCODINGS
+from sspr_gl.tools import metrics
 
 SIZE = (160, 90)
 
@@ -43,8 +44,17 @@ def test_every_texel_lies_in_the_quadrilateral_of_the_source_that_won_it(rendere
     assert (cross <= rounding).all()
 
 
-def test_the_exact_least_height_is_its_winners_own(renderers):
-    buffers = dumped(renderers, "hall", encoding="exact").buffers
+@pytest.mark.parametrize("scene_name, rt_scale", [("hall", 1), ("default", 2)])
+def test_every_exact_least_height_names_the_source_whose_own_it_is(renderers, scene_name, rt_scale):
+    """Pick places each source's quadrilateral as Project did (its silhouettes' from the walk's
+    reach Project kept), so every texel that holds a least height names a source, and that
+    source's own height is the texel's, to the bit."""
+    renderer = renderers(scene_name)
+    params = renderer.scene.params.replace(rt_scale=rt_scale, encoding="exact", **metrics.NOTHING_HIDDEN)
+    buffers = renderer.render((320, 180), params, dump=True).buffers
+    reached = buffers["height"] >= 0.0
+    assert reached.sum() > 500
+    np.testing.assert_array_equal(buffers["source"][..., 0] >= 0, reached)
     xs, ys, sources_x, sources_y = winners(buffers)
     np.testing.assert_array_equal(buffers["height"][ys, xs], buffers["source_height"][sources_y, sources_x])
 

@@ -228,21 +228,6 @@ def test_the_storage_buffer_path_matches_the_image_path_bit_for_bit(renderers, s
     assert np.array_equal(image.final, ssbo.final)
 
 
-@pytest.mark.parametrize("scene_name, rt_scale", [("hall", 1), ("default", 2)])
-def test_the_exact_pick_finds_the_source_of_every_least_height(renderers, scene_name, rt_scale):
-    """Pick places each source's quadrilateral as Project did, its silhouettes' from the walk's
-    reach Project kept: so every texel that holds a least height names the source that has it,
-    and is one where that source's own quadrilateral, as the dump has it, is found."""
-    renderer = renderers(scene_name)
-    params = renderer.scene.params.replace(rt_scale=rt_scale, encoding="exact", **metrics.NOTHING_HIDDEN)
-    buffers = renderer.render((320, 180), params, dump=True).buffers
-    reached = buffers["height"] >= 0.0
-    assert reached.sum() > 500
-    np.testing.assert_array_equal(buffers["source"][..., 0] >= 0, reached)
-    x, y = buffers["source"][reached].T
-    np.testing.assert_array_equal(buffers["source_height"][y, x], buffers["height"][reached])
-
-
 def test_a_rolled_camera_keeps_the_box_in_front_with_the_exact_encoding(ctx, write_scene):
     """Upside down, the seed's row order puts the wall's sources first; the exact pick does not."""
     scene = load_scene(write_scene(BOX_SCENE.format(extra=WALL)))

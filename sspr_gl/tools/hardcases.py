@@ -28,6 +28,7 @@ from .report import markdown_table, table_number
 
 OUTPUTS = (report.REPORT, report.RECORD)
 
+
 def _vector(values) -> str:
     return "[" + ", ".join(repr(float(value)) for value in values) + "]"
 
