@@ -7,9 +7,9 @@
 // where the source's own image lands, up to a texel from the texel's centre (RT scale 1), and
 // further at larger RT scales: read there, smooth shading is shown off its place. The texel shows
 // the point where its mirror ray meets the source's surface; near the sample the surface is the
-// plane through the sample and its neighbours' on the same surface, and a projective map (the
-// mirror, and NDC itself) keeps planes planes, so the ray meets it in one division, in the main
-// view's NDC. That point is read bilinearly where the four texels a bilinear read mixes there are
+// plane through the sample and its neighbours' on the same surface (at a crease, the face the
+// mirror sees), and a projective map (the mirror, and NDC itself) keeps planes planes, so the ray
+// meets it in one division, in the main view's NDC. That point is read bilinearly where the four texels a bilinear read mixes there are
 // the source's surface; elsewhere (at an edge, where the surface is not known around the sample,
 // or where the point lands more than a texel from the sample) the sample is read as before.
 layout(local_size_x = GROUP_SIZE, local_size_y = GROUP_SIZE) in;
@@ -28,14 +28,21 @@ uniform float max_depth_step;       // sspr_mirror.glsl's: neighbouring samples 
 uniform bool read_surface;          // false under an LR stretch, or where nothing was projected (resolve.py)
 uniform vec2 target_shift;          // sspr_mirror.glsl's: where the texel's centre is on the screen
 
-// The neighbour a step along `axis` on the source's surface, or the one a step back.
-vec4 surface_neighbour(ivec2 source, ivec2 axis, vec4 self, ivec2 full_size, out bool found) {
-    vec4 ahead = source_point(scene_depth, source + axis, rt_size, full_size);
-    found = ahead.w > 0.0 && same_surface(ahead.z, self.z, max_depth_step);
-    if (found) return ahead;
-    vec4 back = source_point(scene_depth, source - axis, rt_size, full_size);
-    found = back.w > 0.0 && same_surface(back.z, self.z, max_depth_step);
-    return back;
+// The neighbours a step ahead and a step back along `axis`, and whether each continues the
+// source's surface.
+void surface_neighbours(ivec2 source, ivec2 axis, vec4 self, ivec2 full_size,
+                        out vec4 ahead, out bool ahead_on, out vec4 back, out bool back_on) {
+    ahead = source_point(scene_depth, source + axis, rt_size, full_size);
+    ahead_on = ahead.w > 0.0 && same_surface(ahead.z, self.z, max_depth_step);
+    back = source_point(scene_depth, source - axis, rt_size, full_size);
+    back_on = back.w > 0.0 && same_surface(back.z, self.z, max_depth_step);
+}
+
+// The plane through the sample and two neighbours, its positive side the main camera's.
+vec4 facing_plane(vec4 self, vec4 x_neighbour, vec4 y_neighbour) {
+    vec3 normal = cross(x_neighbour.xyz - self.xyz, y_neighbour.xyz - self.xyz);
+    normal *= normal.z < 0.0 ? -1.0 : 1.0;  // the main view's eye is NDC's (0, 0, 1, 0)
+    return vec4(normal, -dot(normal, self.xyz));
 }
 
 // Where in the main view the mirror ray of `texel` meets the plane of the winning source's surface
@@ -45,21 +52,57 @@ vec4 surface_neighbour(ivec2 source, ivec2 axis, vec4 self, ivec2 full_size, out
 bool surface_point(ivec2 texel, ivec2 source, ivec2 full_size, out vec2 uv) {
     uv = vec2(0.0);
     vec4 self = source_point(scene_depth, source, rt_size, full_size);
-    bool along_x, along_y;
-    vec4 x_neighbour = surface_neighbour(source, ivec2(1, 0), self, full_size, along_x);
-    vec4 y_neighbour = surface_neighbour(source, ivec2(0, 1), self, full_size, along_y);
-    if (self.w <= 0.0 || !along_x || !along_y) return false;
-    vec3 normal = cross(x_neighbour.xyz - self.xyz, y_neighbour.xyz - self.xyz);
-    vec4 plane = vec4(normal, -dot(normal, self.xyz));
-    // The ray's points, as main-view homogeneous NDC: the target's NDC (x, y, z) through the mirror.
+    vec4 ahead_x, back_x, ahead_y, back_y;
+    bool ahead_x_on, back_x_on, ahead_y_on, back_y_on;
+    surface_neighbours(source, ivec2(1, 0), self, full_size, ahead_x, ahead_x_on, back_x, back_x_on);
+    surface_neighbours(source, ivec2(0, 1), self, full_size, ahead_y, ahead_y_on, back_y, back_y_on);
+    if (self.w <= 0.0 || !(ahead_x_on || back_x_on) || !(ahead_y_on || back_y_on)) return false;
+    // The ray's points, as main-view homogeneous NDC: the target's NDC (x, y, z) through the mirror;
+    // `along` is the mirror's eye.
     vec2 ndc = (vec2(texel) + 0.5 + target_shift) / vec2(rt_size) * 2.0 - 1.0;
     vec4 far_end = mirror_clip_from_ndc * vec4(ndc, 0.0, 1.0);
     vec4 along = mirror_clip_from_ndc[2];
+    // At a crease (a box's edge) a neighbour may lie on the other face, one the mirror sees from
+    // behind (a box's top, from below the floor). The plane through it misplaces the point by up
+    // to a texel, and a bilinear read toward it mixes in that face's shading, which the mirror does
+    // not show. So the plane is the first through neighbours that continue the surface and that
+    // faces the mirror: ahead on both axes where they continue, else the other x, the other y,
+    // both; and the read stops at the sample toward a neighbour whose plane faces away.
+    bool x_both = ahead_x_on && back_x_on, y_both = ahead_y_on && back_y_on;
+    bool x_back = !ahead_x_on, y_back = !ahead_y_on;
+    vec4 plane = facing_plane(self, x_back ? back_x : ahead_x, y_back ? back_y : ahead_y);
+    bool facing = dot(plane, along) > 0.0;
+    vec4 other_x = facing_plane(self, x_back ? ahead_x : back_x, y_back ? back_y : ahead_y);
+    vec4 other_y = facing_plane(self, x_back ? back_x : ahead_x, y_back ? ahead_y : back_y);
+    bool other_x_faces = dot(other_x, along) > 0.0, other_y_faces = dot(other_y, along) > 0.0;
+    bvec2 hidden_beyond = bvec2(x_both && facing && !other_x_faces, y_both && facing && !other_y_faces);
+    if (!facing && x_both && other_x_faces) {
+        plane = other_x;
+        x_back = !x_back;
+        hidden_beyond.x = true;
+    } else if (!facing && y_both && other_y_faces) {
+        plane = other_y;
+        y_back = !y_back;
+        hidden_beyond.y = true;
+    } else if (!facing && x_both && y_both) {
+        vec4 other_both = facing_plane(self, x_back ? ahead_x : back_x, y_back ? ahead_y : back_y);
+        if (dot(other_both, along) > 0.0) {
+            plane = other_both;
+            x_back = !x_back;
+            y_back = !y_back;
+            hidden_beyond = bvec2(true);
+        }
+    }
     float rate = dot(plane, along);
     if (abs(rate) <= 1e-12 * length(plane) * length(along)) return false;
     vec4 hit = far_end - (dot(plane, far_end) / rate) * along;
     if (hit.w <= 0.0) return false;
-    uv = hit.xy / hit.w * 0.5 + 0.5;
+    vec2 ndc_hit = hit.xy / hit.w;
+    // The neighbour not used lies ahead where the back one is used.
+    vec2 beyond_side = vec2(x_back ? 1.0 : -1.0, y_back ? 1.0 : -1.0);
+    vec2 past_sample = (ndc_hit - self.xy) * beyond_side;
+    ndc_hit -= vec2(hidden_beyond) * max(past_sample, 0.0) * beyond_side;
+    uv = ndc_hit * 0.5 + 0.5;
     vec2 apart = uv * vec2(rt_size) - (vec2(source) + 0.5);
     if (any(greaterThan(abs(apart), vec2(1.0)))) return false;
     vec4 depths = textureGather(scene_depth, uv);  // the texels a bilinear read there mixes
