@@ -55,6 +55,12 @@ bool same_surface(float a, float b, float max_step) {
     return !is_background(a) && !is_background(b) && abs(a - b) <= max_step * max(a, b);
 }
 
+// Two successive depth steps along a screen axis alike: one face runs on (reversed-Z depth is
+// affine in screen space on a plane); unlike, a crease or a silhouette lies between them.
+bool steps_alike(float first, float second, float depth) {
+    return abs(second - first) <= 0.5 * (abs(first) + abs(second)) + 1e-4 * depth;
+}
+
 // The depth an RT texel's source samples (at sampled_texel), the background's (0) off the RT.
 float source_depth(sampler2D depth, ivec2 rt_texel, ivec2 rt_size, ivec2 full_size) {
     if (any(lessThan(rt_texel, ivec2(0))) || any(greaterThanEqual(rt_texel, rt_size))) return 0.0;

@@ -173,7 +173,7 @@ bool cell_corner(vec4 p00, vec4 p10, vec4 p01, vec4 p11, bool bottom, bool top, 
 vec2 axis_step(vec4 minus, vec4 self, vec4 plus, bool m, bool p, out vec2 plus_step, out vec2 minus_step,
                out bool plus_ok, out bool minus_ok, out bool known) {
     float gm = self.z - minus.z, gp = plus.z - self.z;
-    if (m && p && abs(gp - gm) > 0.5 * (abs(gp) + abs(gm)) + 1e-4 * self.z) {
+    if (m && p && !steps_alike(gm, gp, self.z)) {
         m = abs(gm) <= abs(gp);
         p = !m;
     }

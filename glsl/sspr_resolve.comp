@@ -45,6 +45,13 @@ vec4 facing_plane(vec4 self, vec4 x_neighbour, vec4 y_neighbour) {
     return vec4(normal, -dot(normal, self.xyz));
 }
 
+// Whether the sample's depth steps alike to a neighbour's (a step `toward` it) and on to the next
+// one past it: one face runs through the three.
+bool steps_in_line(ivec2 source, ivec2 toward, vec4 self, vec4 neighbour, ivec2 full_size) {
+    float past = source_depth(scene_depth, source + 2 * toward, rt_size, full_size);
+    return same_surface(past, neighbour.z, max_depth_step) && steps_alike(past - neighbour.z, neighbour.z - self.z, self.z);
+}
+
 // Where in the main view the mirror ray of `texel` meets the plane of the winning source's surface
 // (through its sample and its neighbours' on the same surface): the point the texel shows, to
 // below a texel. False where the source's surface is not known around it, the point is not within
@@ -76,22 +83,34 @@ bool surface_point(ivec2 texel, ivec2 source, ivec2 full_size, out vec2 uv) {
     vec4 other_y = facing_plane(self, x_back ? back_x : ahead_x, y_back ? ahead_y : back_y);
     bool other_x_faces = dot(other_x, along) > 0.0, other_y_faces = dot(other_y, along) > 0.0;
     bvec2 hidden_beyond = bvec2(x_both && facing && !other_x_faces, y_both && facing && !other_y_faces);
+    bvec2 switched = bvec2(false);
     if (!facing && x_both && other_x_faces) {
         plane = other_x;
-        x_back = !x_back;
-        hidden_beyond.x = true;
+        switched.x = true;
     } else if (!facing && y_both && other_y_faces) {
         plane = other_y;
-        y_back = !y_back;
-        hidden_beyond.y = true;
+        switched.y = true;
     } else if (!facing && x_both && y_both) {
         vec4 other_both = facing_plane(self, x_back ? ahead_x : back_x, y_back ? ahead_y : back_y);
         if (dot(other_both, along) > 0.0) {
             plane = other_both;
-            x_back = !x_back;
-            y_back = !y_back;
-            hidden_beyond = bvec2(true);
+            switched = bvec2(true);
         }
+    }
+    hidden_beyond = bvec2(hidden_beyond.x || switched.x, hidden_beyond.y || switched.y);
+    x_back = x_back != switched.x;
+    y_back = y_back != switched.y;
+    // Switched on an axis, the sample itself may lie on the face the mirror sees from behind (a
+    // box's top, its last row before the front): its depth then steps unlike the neighbour used
+    // and the one past it. Such a texel shows the face across the crease, which the mirror sees:
+    // it reads that neighbour's sample.
+    if (switched.x && !steps_in_line(source, ivec2(x_back ? -1 : 1, 0), self, x_back ? back_x : ahead_x, full_size)) {
+        uv = (x_back ? back_x : ahead_x).xy * 0.5 + 0.5;
+        return true;
+    }
+    if (switched.y && !steps_in_line(source, ivec2(0, y_back ? -1 : 1), self, y_back ? back_y : ahead_y, full_size)) {
+        uv = (y_back ? back_y : ahead_y).xy * 0.5 + 0.5;
+        return true;
     }
     float rate = dot(plane, along);
     if (abs(rate) <= 1e-12 * length(plane) * length(along)) return false;

@@ -11,7 +11,7 @@ import pytest
 from sspr_gl.frame import Renderer
 from sspr_gl.scene import Camera
 from sspr_gl.scene.loader import load_scene_text
-from sspr_gl.tools import hardcases, metrics
+from sspr_gl.tools import hardcases, metrics, tune
 
 SIZE = (320, 180)
 SCENES = ("default", "dense", "hall")
@@ -77,3 +77,17 @@ def test_a_face_is_read_up_to_its_crease_not_past_it(ctx):
         front_texels += int(won_by_front.sum())
     assert front_texels > 2000
     assert moved <= 0.002 * front_texels, (moved, front_texels)
+
+
+def test_a_texel_a_hidden_face_wins_reads_the_face_the_mirror_sees(renderers):
+    """One of the tuner's views of the shipped default scene sees the boxes' tops beside their
+    fronts. A source in a top's last row before the crease (the mirror sees the top from behind)
+    wins texels of the front's image: read on its own plane they showed the top's shade, 4.3 dB
+    under the ceiling on llvmpipe; reading the neighbour across the crease, on the front, 2.5."""
+    renderer = renderers("default")
+    scene = renderer.scene
+    camera = tune.sample_cameras(scene.camera, scene.floor.height, 12, 0)[11]
+    params = scene.params.replace(rt_scale=1, **metrics.NOTHING_HIDDEN)
+    truth = metrics.Truth.of(renderer, (640, 360), params, camera)
+    gap = metrics.evaluate(renderer.render((640, 360), params, camera, dump=True), truth)[0]["gap_db"]
+    assert gap <= 3.5
