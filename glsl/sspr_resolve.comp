@@ -12,6 +12,10 @@
 // meets it in one division, in the main view's NDC. That point is read bilinearly where the four texels a bilinear read mixes there are
 // the source's surface; elsewhere (at an edge, where the surface is not known around the sample,
 // or where the point lands more than a texel from the sample) the sample is read as before.
+//
+// With a temporal history (HISTORY_MOTION) it also writes where each texel's shown point was in
+// the last frame (glsl/sspr_motion.glsl): it knows the texel's source, which the temporal pass
+// would otherwise find again, holes and all.
 layout(local_size_x = GROUP_SIZE, local_size_y = GROUP_SIZE) in;
 #include "screen.glsl"
 #include "sspr_winner.glsl"
@@ -21,9 +25,16 @@ layout(binding = TEXTURE_SCENE_COLOR) uniform sampler2D scene_color;           /
 layout(rgba8, binding = IMAGE_OUTPUT) uniform writeonly image2D reflection;   // RT size
 uniform bool samples_jittered;  // this frame samples at sample_offset (screen.glsl), a history's jitter
 
-#if SURFACE_READ
+#if SURFACE_READ || HISTORY_MOTION
 layout(binding = TEXTURE_SCENE_DEPTH) uniform sampler2D scene_depth;  // full size
 uniform mat4 mirror_clip_from_ndc;  // its own inverse: the mirror is an involution (view.py)
+#endif
+#if HISTORY_MOTION
+#include "sspr_motion.glsl"
+layout(rg32f, binding = IMAGE_OUTPUT_EXTRA) uniform writeonly image2D motion;  // RT size
+#endif
+
+#if SURFACE_READ
 uniform float max_depth_step;       // sspr_mirror.glsl's: neighbouring samples on one surface
 uniform bool read_surface;          // false under an LR stretch, or where nothing was projected (resolve.py)
 uniform vec2 target_shift;          // sspr_mirror.glsl's: where the texel's centre is on the screen
@@ -56,9 +67,8 @@ bool steps_in_line(ivec2 source, ivec2 toward, vec4 self, vec4 neighbour, ivec2 
 // (through its sample and its neighbours' on the same surface): the point the texel shows, to
 // below a texel. False where the source's surface is not known around it, the point is not within
 // a texel of the source's, or the main view shows another surface there.
-bool surface_point(ivec2 texel, ivec2 source, ivec2 full_size, out vec2 uv) {
+bool surface_point(ivec2 texel, ivec2 source, vec4 self, ivec2 full_size, out vec2 uv) {
     uv = vec2(0.0);
-    vec4 self = source_point(scene_depth, source, rt_size, full_size);
     vec4 ahead_x, back_x, ahead_y, back_y;
     bool ahead_x_on, back_x_on, ahead_y_on, back_y_on;
     surface_neighbours(source, ivec2(1, 0), self, full_size, ahead_x, ahead_x_on, back_x, back_x_on);
@@ -135,8 +145,19 @@ void main() {
     if (any(greaterThanEqual(texel, rt_size))) return;
 
     uint winner = shown_winner(texel);
-    if (winner == EMPTY_HASH) return;  // nothing projected here: keeps Clear's transparent black
+    if (winner == EMPTY_HASH) {
+#if HISTORY_MOTION
+        imageStore(motion, texel, vec4(MOTION_OFF_SCREEN));
+#endif
+        return;  // nothing projected here: keeps Clear's transparent black
+    }
     ivec2 source = winner_source(winner);
+#if SURFACE_READ || HISTORY_MOTION
+    vec4 point = source_point(scene_depth, source, rt_size, textureSize(scene_depth, 0));  // its sample's
+#endif
+#if HISTORY_MOTION
+    imageStore(motion, texel, vec4(motion_of(point, mirror_clip_from_ndc * point), 0.0, 0.0));
+#endif
     float fade = source_fade(source, rt_size);
 
     // Sampling the source RT texel's centre bilinearly averages the full-size texels it covers
@@ -151,7 +172,7 @@ void main() {
 #if SURFACE_READ
     // Where the texel's mirror ray meets the source's surface: the point it shows.
     vec2 surface_uv;
-    if (read_surface && surface_point(texel, source, textureSize(scene_color, 0), surface_uv)) source_uv = surface_uv;
+    if (read_surface && surface_point(texel, source, point, textureSize(scene_color, 0), surface_uv)) source_uv = surface_uv;
 #endif
     vec3 color = textureLod(scene_color, source_uv, 0.0).rgb;
     imageStore(reflection, texel, vec4(color * fade, fade));

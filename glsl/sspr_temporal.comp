@@ -2,13 +2,10 @@
 // SSPR temporal history: blend this frame's reflection with the last frame's blend, reprojected,
 // per pixel of the history: the RT's texels, or with temporal_upsampling the screen's pixels.
 //
-// What a reflection texel shows is a point of the mirrored scene: the mirror image of its source,
-// whose position the source's depth gives. For static geometry a planar mirror makes the
-// reprojection exact: the same image, seen from the last frame's camera in the last frame's
-// mirror, was at the last frame's screen position of that point. The history is read there (a
-// motion vector added to the pixel's centre, so that a still camera reads pixel centres and blurs
-// nothing) and clamped to the box of this frame's RT texel under the pixel and its four
-// neighbours, as temporal anti-aliasing does: whatever the history shows that this frame has
+// The history is read where the texel's shown point was in the last frame (Resolve's motion,
+// glsl/sspr_motion.glsl: a motion added to the pixel's centre, so that a still camera reads pixel
+// centres and blurs nothing) and clamped to the box of this frame's RT texel under the pixel and
+// its four neighbours, as temporal anti-aliasing does: whatever the history shows that this frame has
 // nowhere near (a disocclusion, a moved object, a change of light) is cut back to what is here.
 // Pixels that show nothing, or whose point the last frame did not see on its screen, take this
 // frame alone. The blend is a running mean of the frames a pixel gathered, up to w / (1 - w) of
@@ -24,11 +21,12 @@
 // one frame only interpolates.
 layout(local_size_x = GROUP_SIZE, local_size_y = GROUP_SIZE) in;
 #include "screen.glsl"
-#include "sspr_winner.glsl"
+#include "sspr_motion.glsl"
 
 layout(binding = TEXTURE_REFLECTION) uniform sampler2D current;     // RT size: Resolve's output
 layout(binding = TEXTURE_HISTORY) uniform sampler2D history;        // history size: the last frame's blend, bilinear
-layout(binding = TEXTURE_SCENE_DEPTH) uniform sampler2D scene_depth; // full size
+layout(binding = TEXTURE_SCENE_DEPTH) uniform sampler2D scene_depth; // full size (its size only)
+layout(binding = TEXTURE_MOTION) uniform sampler2D motions;        // RT size: Resolve's
 layout(binding = TEXTURE_HISTORY_SAMPLES) uniform sampler2D history_samples;  // history size, bilinear
 layout(rgba16f, binding = IMAGE_OUTPUT) uniform writeonly image2D blended;  // history size
 layout(r16f, binding = IMAGE_OUTPUT_THIRD) uniform writeonly image2D blended_samples;  // history size
@@ -37,8 +35,7 @@ layout(r16f, binding = IMAGE_OUTPUT_THIRD) uniform writeonly image2D blended_sam
 // was no history to use, 0 where nothing shows.
 layout(r8, binding = IMAGE_OUTPUT_EXTRA) uniform writeonly image2D rejection;
 #endif
-uniform mat4 mirror_clip_from_ndc;   // this frame's image of a source (view.py)
-uniform mat4 history_clip_from_ndc;  // the same point's image in the last frame (view.py)
+uniform ivec2 rt_size;
 uniform float history_weight;        // temporal_history, 0 where the history is not usable
 uniform float most_samples;          // the most samples' worth a pixel's history keeps: w / (1 - w)
 uniform float history_doubt;         // the difference from this frame at which the history is dropped
@@ -70,19 +67,9 @@ void main() {
 
     // Weight 0: no history to use (it may hold anything, NaN included), only to seed.
     if (history_weight > 0.0) {
-        vec2 centre = (vec2(pixel) + 0.5) / vec2(history_size);
-        vec2 motion = vec2(0.0);  // in uv, from this frame's image of what the pixel shows to the last frame's
-        uint winner = shown_winner(texel);
-        bool seen = winner != EMPTY_HASH;
-        if (seen) {
-            vec4 point = source_point(scene_depth, winner_source(winner), rt_size, full_size);
-            vec4 now = mirror_clip_from_ndc * point;
-            vec4 before = history_clip_from_ndc * point;
-            seen = point.w > 0.0 && now.w > 0.0 && before.w > 0.0;
-            motion = (before.xy / before.w - now.xy / now.w) * 0.5;
-        }
-        vec2 uv = centre + motion;
-        if (seen && all(greaterThanEqual(uv, vec2(0.0))) && all(lessThanEqual(uv, vec2(1.0)))) {
+        // Where what the pixel shows was in the last frame: off every uv where it was not seen.
+        vec2 uv = (vec2(pixel) + 0.5) / vec2(history_size) + texelFetch(motions, texel, 0).xy;
+        if (all(greaterThanEqual(uv, vec2(0.0))) && all(lessThanEqual(uv, vec2(1.0)))) {
             vec4 low = here, high = here;
             for (int k = 0; k < 5; ++k) {
                 ivec2 step = k == 0 ? ivec2(0) : k == 1 ? ivec2(1, 0) : k == 2 ? ivec2(-1, 0) : k == 3 ? ivec2(0, 1) : ivec2(0, -1);

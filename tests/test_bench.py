@@ -54,8 +54,9 @@ def test_quick_bench_writes_report_results_and_plots(tmp_path):
     for row in sspr_rows:
         layers = 2 if row["settings"].get("encoding") == "exact" else 1
         texels = row["rt_size"][0] * row["rt_size"][1]
-        # Two half-float RGBA, two half floats of samples (at RT size: the bench upsamples no history).
-        history = [texels * 8] * 2 + [texels * 2] * 2 if row["settings"].get("temporal_history") else []
+        # Two half-float RGBA, two half floats of samples (at RT size: the bench upsamples no history),
+        # and Resolve's motion for them: two floats.
+        history = [texels * 8] * 2 + [texels * 2] * 2 + [texels * 8] if row["settings"].get("temporal_history") else []
         walk_reach = [texels * 4] if layers == 2 else []  # the exact encoding's, for Pick: two half floats
         assert ([m["bytes"] for m in row["memory"]["method"]]
                 == [texels * 4 * layers, texels * 4, *walk_reach, *history])

@@ -73,7 +73,8 @@ def test_a_cut_a_resize_and_a_parameter_change_drop_the_history(renderer):
     assert sspr.history.frames == 2
 
 
-HISTORY_TARGETS = {"targets.history", "targets.blended", "targets.history_samples", "targets.blended_samples"}
+HISTORY_TARGETS = {"targets.history", "targets.blended", "targets.history_samples", "targets.blended_samples",
+                   "targets.motion"}
 
 
 @pytest.mark.parametrize("upsampling, history_size", [("off", (40, 23)), ("on", SIZE)])
@@ -87,6 +88,7 @@ def test_the_history_holds_memory_only_while_it_is_on_at_its_own_size(renderer, 
     pixels = history_size[0] * history_size[1]
     assert rows["targets.history"]["bytes"] == pixels * 8  # half-float RGBA
     assert rows["targets.history_samples"]["bytes"] == pixels * 2  # one half float
+    assert rows["targets.motion"]["bytes"] == 40 * 23 * 8  # at the RT's size: two floats
     renderer.render(SIZE, renderer.scene.params)
     assert {row["name"] for row in held_memory(renderer.method("sspr"))} == names
 

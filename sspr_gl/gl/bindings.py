@@ -21,6 +21,7 @@ class TextureUnit(IntEnum):
     SHOWN_OTHER = 7    # ... and what it compares it with
     UI = 8             # imgui's textures
     HISTORY_SAMPLES = 9  # how many samples' worth each pixel of the SSPR's history holds
+    MOTION = 10        # where each SSPR texel's shown point was in the last frame's view (Resolve's)
 
 
 class ImageUnit(IntEnum):

@@ -99,8 +99,9 @@ class SSPR:
                 with timer.measure("sspr_pick"):
                     self.pick.run(frame, self.targets, defines, uniforms)
             self.ctx.memory_barrier(between_passes)
+        previous = self.history.view
         with timer.measure("sspr_resolve"):
-            self.resolve.run(frame, self.targets, params, view, sampling, uniforms)
+            self.resolve.run(frame, self.targets, params, view, sampling, uniforms, previous)
         # With a history, the temporal pass's image stores also overwrite the texture the last
         # frame's passes sampled.
         self.ctx.memory_barrier(moderngl.TEXTURE_FETCH_BARRIER_BIT | moderngl.TEXTURE_UPDATE_BARRIER_BIT
@@ -108,9 +109,8 @@ class SSPR:
                                 | (moderngl.SHADER_IMAGE_ACCESS_BARRIER_BIT if keeps_history else 0))
         if not keeps_history:
             return self.targets.reflection
-        previous = self.history.view
         with timer.measure("sspr_temporal"):
-            self.temporal.run(frame, self.targets, view, params, previous, sampling)
+            self.temporal.run(frame, self.targets, params, previous, sampling)
         self.ctx.memory_barrier(moderngl.TEXTURE_FETCH_BARRIER_BIT | moderngl.TEXTURE_UPDATE_BARRIER_BIT)
         self.history.remember(view, params)
         # Without a history the blend is Resolve's reflection itself: show that, bit for bit.

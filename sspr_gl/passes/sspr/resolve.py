@@ -3,9 +3,13 @@
 Reads: the winner layer of targets.projection (the hash, or the exact encoding's picked source);
        the full-size scene colour; the fade widths; with color_read = surface, the full-size scene
        depth around each winner's sample and the mirror.
+       With a temporal history, the full-size scene depth at each winner's sample and the
+       mirrors of this frame and the last.
 Writes: targets.reflection, premultiplied RGBA: the winning source's colour (at its sample, or
         where the texel's mirror ray meets its surface) times its fade (found from the source's
         position), and alpha = fade. Texels no source reached keep Clear's (0, 0, 0, 0).
+        With a temporal history, targets.motion: where each texel's shown point was in the last
+        frame's view (glsl/sspr_motion.glsl), which the temporal pass reads.
 """
 
 import dataclasses
@@ -13,6 +17,7 @@ import dataclasses
 import moderngl
 
 from ...gl.bindings import ImageUnit, TextureUnit
+from ...gl.context import upload_matrix
 from ...gl.uniforms import set_uniforms
 from ...params import Params
 from ...view import FrameView
@@ -49,8 +54,7 @@ def surface_read_uniforms(params: Params, mirror: dict | None) -> dict:
     off the mirror's mapping the read inverts: a uniform, so that the stretch compiles nothing."""
     if mirror is None or params.lr_stretch_intensity > 0.0:
         return {"read_surface": False}
-    return {"read_surface": True,
-            **{name: mirror[name] for name in ("mirror_clip_from_ndc", "max_depth_step", "target_shift")}}
+    return {"read_surface": True, **{name: mirror[name] for name in ("max_depth_step", "target_shift")}}
 
 
 def winner_uniforms(view: FrameView) -> dict:
@@ -63,18 +67,27 @@ class ResolvePass:
         self.shaders = ShaderVariants(ctx, "sspr_resolve.comp")
 
     def run(self, frame: FrameTargets, targets: SSPRTargets, params: Params, view: FrameView,
-            sampling: Sampling = CENTRES, mirror: dict | None = None):
-        """`mirror`: Project's uniforms (mirror_uniforms), None where nothing was projected."""
+            sampling: Sampling = CENTRES, mirror: dict | None = None, previous: FrameView | None = None):
+        """`mirror`: Project's uniforms (mirror_uniforms), None where nothing was projected;
+        `previous`: the last frame's view, where a history is kept (None: its first frame)."""
         surface_read = params.color_read == "surface"
-        shader = self.shaders({**targets.layout.defines(), "SURFACE_READ": int(surface_read)})
+        history_motion = targets.layout.history is not None
+        shader = self.shaders({**targets.layout.defines(), "SURFACE_READ": int(surface_read),
+                               "HISTORY_MOTION": int(history_motion)})
         set_uniforms(shader, {"rt_size": targets.size, "fade_vertical": params.fade_vertical,
                               "fade_horizontal": params.fade_horizontal,
                               **targets.layout.sampling_uniforms(sampling.offset),
                               "samples_jittered": sampling.jittered, **winner_uniforms(view),
-                              **(surface_read_uniforms(params, mirror) if surface_read else {})})
-        if surface_read:
+                              **(surface_read_uniforms(params, mirror) if surface_read else {}),
+                              **({"mirror_clip_from_ndc": upload_matrix(view.mirror_clip_from_ndc)}
+                                 if surface_read or history_motion else {}),
+                              **({"history_clip_from_ndc": upload_matrix(view.history_clip_from_ndc(previous or view))}
+                                 if history_motion else {})})
+        if surface_read or history_motion:
             frame.depth.use(TextureUnit.SCENE_DEPTH)
         frame.color.use(TextureUnit.SCENE_COLOR)
         targets.bind_projection()
         targets.reflection.bind_to_image(ImageUnit.OUTPUT, read=False, write=True)
+        if history_motion:
+            targets.motion.bind_to_image(ImageUnit.OUTPUT_EXTRA, read=False, write=True)
         dispatch(shader, targets.size)

@@ -113,6 +113,10 @@ class SSPRTargets:
             # How many samples' worth each pixel of the blend holds (glsl/sspr_temporal.comp).
             self.history_samples = reflection_texture(ctx, layout.history, "f2", components=1)
             self.blended_samples = reflection_texture(ctx, layout.history, "f2", components=1)
+            # Where each RT texel's shown point was in the last frame's view, in uv from this
+            # frame's (Resolve's, for the temporal pass): full floats, as a motion of a whole
+            # screen must still land on its pixel.
+            self.motion = ctx.texture(layout.size, 2, dtype="f4")
         self.rejection: moderngl.Texture | None = None  # keep_rejection()
 
     @property

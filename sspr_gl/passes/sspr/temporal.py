@@ -1,7 +1,7 @@
 """SSPR temporal history (glsl/sspr_temporal.comp), when temporal_history > 0.
 
-Reads: Resolve's reflection of this frame; the projection buffer's winners (each texel's source,
-       as Resolve found it) and the full-size scene depth (where that source is); targets.history
+Reads: Resolve's reflection of this frame and targets.motion (where each texel's shown point was
+       in the last frame's view, as Resolve found it from the texel's source); targets.history
        and targets.history_samples, the last frame's blend and how many samples' worth each of
        its pixels holds.
 Writes: targets.blended (half-float RGBA) and targets.blended_samples: this frame's reflection
@@ -33,14 +33,13 @@ import moderngl
 import numpy as np
 
 from ...gl.bindings import ImageUnit, TextureUnit
-from ...gl.context import upload_matrix
 from ...gl.uniforms import set_uniforms
 from ...params import SPECS, Params
 from ...view import FrameView
 from ..compute import ShaderVariants, dispatch
 from ..floor import FLOOR_PARAMS
 from ..targets import FrameTargets
-from .resolve import CENTRES, Sampling, winner_uniforms
+from .resolve import CENTRES, Sampling
 from .targets import SSPRTargets
 
 # A frame whose camera turned or moved more than this since the last is a cut: a 60 Hz pan at
@@ -133,16 +132,14 @@ class TemporalPass:
     def __init__(self, ctx: moderngl.Context):
         self.shaders = ShaderVariants(ctx, self.shader_file)
 
-    def run(self, frame: FrameTargets, targets: SSPRTargets, view: FrameView, params: Params,
-            previous: FrameView | None, sampling: Sampling) -> None:
+    def run(self, frame: FrameTargets, targets: SSPRTargets, params: Params, previous: FrameView | None,
+            sampling: Sampling) -> None:
         """Blend into targets.blended and swap it with targets.history. With no previous view the
         blend is this frame's reflection alone."""
         layout = targets.layout
         shader = self.shaders({**layout.defines(), "RECORD_REJECTION": int(targets.rejection is not None)})
         set_uniforms(shader, {
-            "rt_size": targets.size, **winner_uniforms(view), **layout.sampling_uniforms(sampling.offset),
-            "mirror_clip_from_ndc": upload_matrix(view.mirror_clip_from_ndc),
-            "history_clip_from_ndc": upload_matrix(view.history_clip_from_ndc(previous or view)),
+            "rt_size": targets.size,
             "history_weight": params.temporal_history if previous is not None else 0.0,
             "most_samples": params.temporal_history / (1.0 - params.temporal_history),
             "history_doubt": HISTORY_DOUBT, "sample_spread": SAMPLE_SPREAD,
@@ -151,8 +148,8 @@ class TemporalPass:
         targets.reflection.use(TextureUnit.REFLECTION)
         targets.history.use(TextureUnit.HISTORY)
         targets.history_samples.use(TextureUnit.HISTORY_SAMPLES)
+        targets.motion.use(TextureUnit.MOTION)
         frame.depth.use(TextureUnit.SCENE_DEPTH)
-        targets.bind_projection()
         targets.blended.bind_to_image(ImageUnit.OUTPUT, read=False, write=True)
         targets.blended_samples.bind_to_image(ImageUnit.OUTPUT_THIRD, read=False, write=True)
         if targets.rejection is not None:
