@@ -9,9 +9,10 @@
 // the point where its mirror ray meets the source's surface; near the sample the surface is the
 // plane through the sample and its neighbours' on the same surface (at a crease, the face the
 // mirror sees), and a projective map (the mirror, and NDC itself) keeps planes planes, so the ray
-// meets it in one division, in the main view's NDC. That point is read bilinearly where the four texels a bilinear read mixes there are
-// the source's surface; elsewhere (at an edge, where the surface is not known around the sample,
-// or where the point lands more than a texel from the sample) the sample is read as before.
+// meets it in one division, in the main view's NDC. That point is read bilinearly where the four
+// texels a bilinear read mixes there are the source's surface; elsewhere (at an edge, where the
+// surface is not known around the sample, or where the point lands more than a texel from the
+// sample) the sample is read as before.
 //
 // With a temporal history (HISTORY_MOTION) it also writes where each texel's shown point was in
 // the last frame (glsl/sspr_motion.glsl): it knows the texel's source, which the temporal pass

@@ -21,7 +21,6 @@
 // one frame only interpolates.
 layout(local_size_x = GROUP_SIZE, local_size_y = GROUP_SIZE) in;
 #include "screen.glsl"
-#include "sspr_motion.glsl"
 
 layout(binding = TEXTURE_REFLECTION) uniform sampler2D current;     // RT size: Resolve's output
 layout(binding = TEXTURE_HISTORY) uniform sampler2D history;        // history size: the last frame's blend, bilinear

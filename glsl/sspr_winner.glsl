@@ -1,4 +1,4 @@
-// The source a texel shows, as Resolve shows it (and the temporal pass reprojects it): the
+// The source a texel shows, as Resolve shows it (and reprojects it for a temporal history): the
 // texel's own winner, or for a hole the first winner toward what lies farther along the reflected
 // ray (where a point's image moves as the point rises), not the nearest, which would grow the
 // reflection of what is in front. Mostly holes are the sliver between an object and its

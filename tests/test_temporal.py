@@ -2,6 +2,7 @@
 a resize and a parameter change drop it, a moved object's ghost goes within a few frames, the
 flicker metric reads what it claims, and no valid parameters give NaN."""
 
+import re
 import textwrap
 
 import numpy as np
@@ -10,13 +11,14 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 from support import BOX_SCENE, record_gpu_objects
 
+from sspr_gl import resources
 from sspr_gl.frame import Renderer
 from sspr_gl.gl.memory import held_memory
-from sspr_gl.params import SPECS
+from sspr_gl.params import COLOR_READS, SPECS
 from sspr_gl.passes.sspr.resolve import CENTRES, ResolvePass, Sampling
 from sspr_gl.passes.sspr.temporal import CUT_DEGREES, History, sample_offset
 from sspr_gl.scene.loader import load_scene_text
-from sspr_gl.tools import motion
+from sspr_gl.tools import metrics, motion
 
 SIZE = (160, 90)
 
@@ -91,6 +93,34 @@ def test_the_history_holds_memory_only_while_it_is_on_at_its_own_size(renderer, 
     assert rows["targets.motion"]["bytes"] == 40 * 23 * 8  # at the RT's size: two floats
     renderer.render(SIZE, renderer.scene.params)
     assert {row["name"] for row in held_memory(renderer.method("sspr"))} == names
+
+
+@pytest.mark.parametrize("color_read", COLOR_READS)
+def test_resolve_writes_where_each_texels_point_was_in_the_last_frame(renderer, color_read):
+    """The temporal pass reprojects by Resolve's motion: for a texel that holds its own winner it is
+    the mirror math's, in numpy, on the winner's sample (this frame's image of the point to the
+    last frame's); where nothing shows, a motion off every uv. Both reads compile it."""
+    params = with_history(renderer, rt_scale=1, color_read=color_read, **metrics.NOTHING_HIDDEN)
+    first_camera, camera = motion.orbit(renderer.scene.camera, 2, degrees=5.0)  # under a cut
+    first = renderer.render(SIZE, params, first_camera)
+    frame = renderer.render(SIZE, params, camera, dump=True)
+    width, height = SIZE
+    moved = np.frombuffer(renderer.method("sspr").targets.motion.read(), np.float32).reshape(height, width, 2)
+    source = frame.buffers["source"]
+    own = source[..., 0] >= 0
+    sx, sy = source[own][:, 0], source[own][:, 1]
+    points = np.stack([(sx + 0.5) / width * 2 - 1, (sy + 0.5) / height * 2 - 1,
+                       frame.buffers["depth"][sy, sx], np.ones(len(sx))], axis=-1)
+    now = points @ frame.view.mirror_clip_from_ndc.T
+    before = points @ frame.view.history_clip_from_ndc(first.view).T
+    assert (now[:, 3] > 0).all() and (before[:, 3] > 0).all()
+    expected = 0.5 * (before[:, :2] / before[:, 3:] - now[:, :2] / now[:, 3:])
+    assert own.sum() > 300 and np.abs(expected).max() * width > 1, "the camera must move what it reflects a pixel"
+    np.testing.assert_allclose(moved[own], expected, atol=1e-5)
+    nothing = frame.buffers["reflection"][..., 3] == 0
+    assert nothing.sum() > 500
+    off_screen = re.search(r"MOTION_OFF_SCREEN = ([0-9.]+);", (resources.glsl_dir() / "sspr_motion.glsl").read_text())
+    assert (moved[nothing] == float(off_screen.group(1))).all()
 
 
 def test_an_upsampling_history_of_a_still_camera_converges_to_the_frame_upsampled(renderer):

@@ -14,11 +14,12 @@ so each is preceded by the barrier for that storage: SHADER_IMAGE_ACCESS for the
 SHADER_STORAGE for the buffer (where no Project ran, Resolve reads only the clear value). After
 Resolve, the floor pass samples the reflection (TEXTURE_FETCH), and a dump's read-back and the
 next frame's clears must see this frame's shader writes (TEXTURE_UPDATE, BUFFER_UPDATE). The
-temporal pass samples Resolve's image writes (TEXTURE_FETCH, the same barrier) and loads the
-projection buffer, which nothing has written since the barrier before Resolve; the floor pass and
-the next frame's temporal pass sample its image writes (TEXTURE_FETCH again), and before it
-writes, the texture it writes must be done with as the last frame's history (SHADER_IMAGE_ACCESS,
-which also orders earlier reads before later image stores). The
+temporal pass samples Resolve's image writes, the reflection and the motion (TEXTURE_FETCH, the
+same barrier); the floor pass and the next frame's temporal pass sample its image writes
+(TEXTURE_FETCH again), and before it writes, the texture it writes must be done with as the last
+frame's history (SHADER_IMAGE_ACCESS, which also orders earlier reads before later image stores).
+After it the same bit orders its reads of the motion before the next frame's Resolve stores
+there, where no Project runs between them. The
 scene pass draws colour and depth through a framebuffer before Project and Resolve sample them;
 GL orders framebuffer writes before later texture fetches, so that needs no barrier.
 """
@@ -111,7 +112,8 @@ class SSPR:
             return self.targets.reflection
         with timer.measure("sspr_temporal"):
             self.temporal.run(frame, self.targets, params, previous, sampling)
-        self.ctx.memory_barrier(moderngl.TEXTURE_FETCH_BARRIER_BIT | moderngl.TEXTURE_UPDATE_BARRIER_BIT)
+        self.ctx.memory_barrier(moderngl.TEXTURE_FETCH_BARRIER_BIT | moderngl.TEXTURE_UPDATE_BARRIER_BIT
+                                | moderngl.SHADER_IMAGE_ACCESS_BARRIER_BIT)
         self.history.remember(view, params)
         # Without a history the blend is Resolve's reflection itself: show that, bit for bit.
         return self.targets.history if previous is not None else self.targets.reflection

@@ -58,7 +58,7 @@ def surface_read_uniforms(params: Params, mirror: dict | None) -> dict:
 
 
 def winner_uniforms(view: FrameView) -> dict:
-    """What glsl/sspr_winner.glsl reads: Resolve and the temporal pass find a texel's source alike."""
+    """What glsl/sspr_winner.glsl reads: how Resolve finds the source a texel shows."""
     return {"down_clip": tuple(view.clip_from_world @ (0.0, -1.0, 0.0, 0.0)), "hole_march": HOLE_MARCH}
 
 
