@@ -11,7 +11,7 @@ import pytest
 from sspr_gl.frame import Renderer
 from sspr_gl.scene import Camera
 from sspr_gl.scene.loader import load_scene_text
-from sspr_gl.tools import hardcases, metrics, tune
+from sspr_gl.tools import hardcases, metrics
 
 SIZE = (320, 180)
 SCENES = ("default", "dense", "hall")
@@ -80,14 +80,15 @@ def test_a_face_is_read_up_to_its_crease_not_past_it(ctx):
 
 
 def test_a_texel_a_hidden_face_wins_reads_the_face_the_mirror_sees(renderers):
-    """One of the tuner's views of the shipped default scene sees the boxes' tops beside their
-    fronts. A source in a top's last row before the crease (the mirror sees the top from behind)
-    wins texels of the front's image: read on its own plane they showed the top's shade, 4.3 dB
-    under the ceiling on llvmpipe; reading the neighbour across the crease, on the front, 2.5."""
+    """A view of the shipped default scene (the twelfth of tune.sample_cameras' seed 0, written out
+    in full: a few texels hold the gap, so its last digits matter) sees the boxes' tops beside
+    their fronts. A source in a top's last row before the crease (the mirror sees the top from
+    behind) wins texels of the front's image: read on its own plane they showed the top's shade,
+    4.3 dB under the ceiling on llvmpipe; reading the neighbour across the crease, on the front, 2.5."""
     renderer = renderers("default")
-    scene = renderer.scene
-    camera = tune.sample_cameras(scene.camera, scene.floor.height, 12, 0)[11]
-    params = scene.params.replace(rt_scale=1, **metrics.NOTHING_HIDDEN)
+    camera = Camera(position=(1.2744068361330039, 1.822274278366566, 6.373843990561541),
+                    target=(0.0, 0.09354325991426438, 0.0))
+    params = renderer.scene.params.replace(rt_scale=1, **metrics.NOTHING_HIDDEN)
     truth = metrics.Truth.of(renderer, (640, 360), params, camera)
     gap = metrics.evaluate(renderer.render((640, 360), params, camera, dump=True), truth)[0]["gap_db"]
     assert gap <= 3.5
