@@ -9,6 +9,7 @@ import numpy as np
 import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
+from mirror_math import mirror, project, rt_sources
 from support import BOX_SCENE, record_gpu_objects
 
 from sspr_gl import resources
@@ -98,23 +99,23 @@ def test_the_history_holds_memory_only_while_it_is_on_at_its_own_size(renderer, 
 @pytest.mark.parametrize("color_read", COLOR_READS)
 def test_resolve_writes_where_each_texels_point_was_in_the_last_frame(renderer, color_read):
     """The temporal pass reprojects by Resolve's motion: for a texel that holds its own winner it is
-    the mirror math's, in numpy, on the winner's sample (this frame's image of the point to the
-    last frame's); where nothing shows, a motion off every uv. Both reads compile it."""
+    the mirror math's, in numpy (tests/mirror_math.py), on the winner's point: its mirror image's
+    place on the last frame's screen less its place on this one's. Where nothing shows, a motion
+    off every uv. Both reads compile it."""
     params = with_history(renderer, rt_scale=1, color_read=color_read, **metrics.NOTHING_HIDDEN)
     first_camera, camera = motion.orbit(renderer.scene.camera, 2, degrees=5.0)  # under a cut
-    first = renderer.render(SIZE, params, first_camera)
+    first = renderer.render(SIZE, params, first_camera, dump=True)
     frame = renderer.render(SIZE, params, camera, dump=True)
     width, height = SIZE
     moved = np.frombuffer(renderer.method("sspr").targets.motion.read(), np.float32).reshape(height, width, 2)
     source = frame.buffers["source"]
     own = source[..., 0] >= 0
-    sx, sy = source[own][:, 0], source[own][:, 1]
-    points = np.stack([(sx + 0.5) / width * 2 - 1, (sy + 0.5) / height * 2 - 1,
-                       frame.buffers["depth"][sy, sx], np.ones(len(sx))], axis=-1)
-    now = points @ frame.view.mirror_clip_from_ndc.T
-    before = points @ frame.view.history_clip_from_ndc(first.view).T
-    assert (now[:, 3] > 0).all() and (before[:, 3] > 0).all()
-    expected = 0.5 * (before[:, :2] / before[:, 3:] - now[:, :2] / now[:, 3:])
+    sources = rt_sources(frame.buffers)
+    images = mirror(sources["world"][source[own][:, 1], source[own][:, 0]], float(frame.buffers["plane_y"]))
+    now, now_w = project(sources["clip_from_world"], images)
+    before, before_w = project(rt_sources(first.buffers)["clip_from_world"], images)
+    assert (now_w > 0).all() and (before_w > 0).all()
+    expected = before - now
     assert own.sum() > 300 and np.abs(expected).max() * width > 1, "the camera must move what it reflects a pixel"
     np.testing.assert_allclose(moved[own], expected, atol=1e-5)
     nothing = frame.buffers["reflection"][..., 3] == 0
