@@ -115,12 +115,11 @@ bool surface_point(ivec2 texel, ivec2 source, vec4 self, ivec2 full_size, out ve
     // box's top, its last row before the front): its depth then steps unlike the neighbour used
     // and the one past it. Such a texel shows the face across the crease, which the mirror sees:
     // it reads that neighbour's sample.
-    if (switched.x && !steps_in_line(source, ivec2(x_back ? -1 : 1, 0), self, x_back ? back_x : ahead_x, full_size)) {
-        uv = (x_back ? back_x : ahead_x).xy * 0.5 + 0.5;
-        return true;
-    }
-    if (switched.y && !steps_in_line(source, ivec2(0, y_back ? -1 : 1), self, y_back ? back_y : ahead_y, full_size)) {
-        uv = (y_back ? back_y : ahead_y).xy * 0.5 + 0.5;
+    vec4 x_used = x_back ? back_x : ahead_x, y_used = y_back ? back_y : ahead_y;
+    bool across_x = switched.x && !steps_in_line(source, ivec2(x_back ? -1 : 1, 0), self, x_used, full_size);
+    bool across_y = switched.y && !steps_in_line(source, ivec2(0, y_back ? -1 : 1), self, y_used, full_size);
+    if (across_x || across_y) {
+        uv = (across_x ? x_used : y_used).xy * 0.5 + 0.5;
         return true;
     }
     float rate = dot(plane, along);

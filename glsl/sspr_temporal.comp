@@ -20,7 +20,6 @@
 // camera, or with temporal_jitter, which moves the RT's grid with them), the pixels gather what
 // one frame only interpolates.
 layout(local_size_x = GROUP_SIZE, local_size_y = GROUP_SIZE) in;
-#include "screen.glsl"
 
 layout(binding = TEXTURE_REFLECTION) uniform sampler2D current;     // RT size: Resolve's output
 layout(binding = TEXTURE_HISTORY) uniform sampler2D history;        // history size: the last frame's blend, bilinear

@@ -136,8 +136,8 @@ class TemporalPass:
             sampling: Sampling) -> None:
         """Blend into targets.blended and swap it with targets.history. With no previous view the
         blend is this frame's reflection alone."""
-        layout = targets.layout
-        shader = self.shaders({**layout.defines(), "RECORD_REJECTION": int(targets.rejection is not None)})
+        # It reads no projection buffer and no source's sample: the layout compiles nothing in it.
+        shader = self.shaders({"RECORD_REJECTION": int(targets.rejection is not None)})
         set_uniforms(shader, {
             "rt_size": targets.size,
             "history_weight": params.temporal_history if previous is not None else 0.0,
