@@ -7,9 +7,10 @@
 // centres and blurs nothing) and clamped to the box of this frame's RT texel under the pixel and
 // its four neighbours, as temporal anti-aliasing does: whatever the history shows that this frame has
 // nowhere near (a disocclusion, a moved object, a change of light) is cut back to what is here.
-// Pixels that show nothing, or whose point the last frame did not see on its screen, take this
-// frame alone. The blend is a running mean of the frames a pixel gathered, up to w / (1 - w) of
-// them, then an exponential blend of weight w (temporal_history).
+// Pixels whose point the last frame did not see on its screen, or that show nothing with nothing
+// shown around them either, take this frame alone. The blend is a running mean of the frames a
+// pixel gathered, up to w / (1 - w) of them, then an exponential blend of weight w
+// (temporal_history).
 //
 // Upsampling. An RT coarser than the screen holds one sample per block of pixels, on a grid fixed
 // to the screen: as the camera moves, the reflected content slides under it and every upsampled
@@ -41,7 +42,38 @@ uniform float history_doubt;         // the difference from this frame at which 
 // sample (temporal.py): exp(-(distance / sample_spread)^2), full at the sample.
 uniform float sample_spread;
 uniform vec2 target_shift;           // sspr_mirror.glsl's: how far the RT's grid is moved
+#include "sspr_motion.glsl"
 const float LEAST_NEARNESS = 1e-3;  // so that a pixel's weights never all vanish
+// ON_SAMPLES (temporal.py): the history is at the RT's size and its grid unmoved, so that every
+// pixel lies on its texel's sample. A software rasterizer pays for each read, so the pass then
+// reads the texel itself where it would read it bilinearly at its centre, and once: the box
+// starts at its first neighbour.
+#if ON_SAMPLES
+const int FIRST_IN_BOX = 1;
+#else
+const int FIRST_IN_BOX = 0;
+#endif
+const float LEAST_DOUBT = 0.5;      // of a difference from this frame far from its samples (below)
+
+// The motion of the pixel's texel, or where that texel shows nothing (it has none) but this frame
+// read bilinearly at the pixel shows something, and the texel's sample is not at the pixel, of a
+// texel of that read that shows something (the pixel's side of its texel first): at a reflection's
+// outline, whether the texel nearest a pixel between the samples is covered changes from frame to
+// frame (with the jitter, or as the content slides under the RT's grid), and a pixel that dropped
+// its history each time it is not would flicker along the outline. A pixel this frame samples
+// nothing at shows nothing.
+vec2 motion_near(ivec2 texel, vec2 on_grid, bool shows, bool on_sample) {
+    vec2 motion = texelFetch(motions, texel, 0).xy;
+#if !ON_SAMPLES
+    if (motion.x < MOTION_OFF_SCREEN || !shows || on_sample) return motion;
+    ivec2 side = ivec2(on_grid.x < float(texel.x) + 0.5 ? -1 : 1, on_grid.y < float(texel.y) + 0.5 ? -1 : 1);
+    for (int k = 0; k < 3 && motion.x >= MOTION_OFF_SCREEN; ++k) {
+        ivec2 step = k == 0 ? ivec2(side.x, 0) : k == 1 ? ivec2(0, side.y) : side;
+        motion = texelFetch(motions, clamp(texel + step, ivec2(0), rt_size - 1), 0).xy;
+    }
+#endif
+    return motion;
+}
 
 void main() {
     ivec2 pixel = ivec2(gl_GlobalInvocationID.xy);
@@ -57,19 +89,25 @@ void main() {
     vec2 from_sample = (on_grid - (vec2(texel) + 0.5)) * vec2(full_size) / vec2(rt_size);
     // This frame at the pixel: the RT read bilinearly there (a pixel on a texel's centre reads
     // that texel alone).
+#if ON_SAMPLES
+    vec4 here = texelFetch(current, texel, 0);
+    const float nearness = 1.0;
+#else
     vec4 here = textureLod(current, on_grid / vec2(rt_size), 0.0);
-    vec4 result = here;
     float nearness = max(exp(-dot(from_sample, from_sample) / (sample_spread * sample_spread)), LEAST_NEARNESS);
+#endif
+    vec4 result = here;
     float samples = nearness;
     float rejected = here.a > 0.0 ? 1.0 : 0.0;  // all of it where something shows and no history is used
 
     // Weight 0: no history to use (it may hold anything, NaN included), only to seed.
     if (history_weight > 0.0) {
         // Where what the pixel shows was in the last frame: off every uv where it was not seen.
-        vec2 uv = (vec2(pixel) + 0.5) / vec2(history_size) + texelFetch(motions, texel, 0).xy;
+        bool on_sample = all(equal(from_sample, vec2(0.0)));
+        vec2 uv = (vec2(pixel) + 0.5) / vec2(history_size) + motion_near(texel, on_grid, here.a > 0.0, on_sample);
         if (all(greaterThanEqual(uv, vec2(0.0))) && all(lessThanEqual(uv, vec2(1.0)))) {
             vec4 low = here, high = here;
-            for (int k = 0; k < 5; ++k) {
+            for (int k = FIRST_IN_BOX; k < 5; ++k) {
                 ivec2 step = k == 0 ? ivec2(0) : k == 1 ? ivec2(1, 0) : k == 2 ? ivec2(-1, 0) : k == 3 ? ivec2(0, 1) : ivec2(0, -1);
                 vec4 neighbour = texelFetch(current, clamp(texel + step, ivec2(0), rt_size - 1), 0);
                 // An empty neighbour (nothing reflected there) is nothing this pixel could show:
@@ -84,8 +122,14 @@ void main() {
             // Where what is kept still differs from this frame by much, it is most likely another
             // surface (a moved object's, at its edge, where the box holds both): trust it less,
             // down to not at all at a difference of history_doubt (temporal.py).
+            // This frame's value is a sample only as much as a sample lies near the pixel: far from
+            // every sample (upsampling, jitter) it is the RT interpolated, which the detail the
+            // history gathered between the samples differs from without being another surface. Such
+            // a difference counts down to LEAST_DOUBT of its size, not less: a moved object's ghost
+            // differs by far more than interpolation does, and goes within a frame.
             vec4 difference = abs(kept - here);
-            float doubt = max(max(difference.r, difference.g), max(difference.b, difference.a));
+            float doubt = max(max(difference.r, difference.g), max(difference.b, difference.a))
+                        * max(nearness, LEAST_DOUBT);
             float trust = clamp(1.0 - doubt / history_doubt, 0.0, 1.0);
             // A running mean of the samples the pixel gathered, each as much as it is near, of
             // at most most_samples of them (an exponential blend of weight history_weight after

@@ -138,16 +138,18 @@ def test_an_upsampling_history_of_a_still_camera_converges_to_the_frame_upsample
 
 def test_upsampling_flickers_less_than_a_history_at_the_rt_size(renderers):
     """Along a dolly of the shipped default scene at RT scale 4, a history at the screen's size
-    keeps what a history at the RT's size blurs away each frame: less flicker (7 % less, measured
-    on llvmpipe), and no more error. (On a scene whose reflection barely flickers, the box of the
-    other tests, the two are within 2 %.)"""
+    keeps what a history at the RT's size blurs away each frame: a tenth less flicker, and no more
+    error. It needs both the outline's history kept where the texel nearest a pixel between the
+    samples shows nothing, and this frame doubted only as much as a sample lies near (without
+    them, 7 % less). (On a scene whose reflection barely flickers, the box of the other tests,
+    the two are within 2 %.)"""
     renderer = renderers("default")
     size, frames = (320, 180), 10
     truth = motion.PathTruth.of(renderer, size, renderer.scene.params.replace(method="planar"), "dolly", frames)
     at = {upsampling: motion.measure(renderer, size, with_history(renderer, 0.8, rt_scale=4,
                                                                   temporal_upsampling=upsampling),
                                      "dolly", frames, truth=truth) for upsampling in ("off", "on")}
-    assert at["on"]["flicker"] < 0.97 * at["off"]["flicker"]
+    assert at["on"]["flicker"] < 0.90 * at["off"]["flicker"]
     assert at["on"]["rmse_floor"] <= at["off"]["rmse_floor"]
 
 
@@ -183,6 +185,26 @@ def test_a_moved_object_leaves_no_ghost_after_a_few_frames(renderer, ctx):
     assert (np.abs(before - fresh).max(axis=-1) > 0.1).mean() > 0.01  # the move shows
     errors = [np.abs(renderer.render(SIZE, params).reflection - fresh).max(axis=-1) for _ in range(4)]
     assert (errors[-1] > 0.1).mean() < 0.001  # within four frames the old place is gone
+
+
+def test_an_upsampling_history_drops_a_moved_objects_ghost_within_a_frame(renderer, ctx):
+    """Far from this frame's samples the history is doubted less (an interpolated frame differs
+    from the detail gathered between its samples), but not so little that a moved object's old
+    place lingers: one frame after the move, the old place shows what a history that never saw
+    the object there converges to, the frame itself upsampled."""
+    params = with_history(renderer, 0.9, rt_scale=4, temporal_upsampling="on", noise_intensity=0.0)
+    for _ in range(8):
+        before = renderer.render(SIZE, params).final
+    moved = renderer.scene.with_object_moved("box", (0.6, 0.0, 0.0))
+    renderer.use_scene(moved)
+    without = Renderer(ctx, renderer.scene)
+    without.use_scene(moved)
+    fresh = without.render(SIZE, params.replace(temporal_history=0.0)).final.astype(float)
+    old_place = np.abs(before - fresh).max(axis=-1) > 0.1
+    assert old_place.mean() > 0.05  # the move shows
+    renderer.render(SIZE, params)
+    after = renderer.render(SIZE, params).final
+    assert (np.abs(after - fresh).max(axis=-1)[old_place] > 0.1).mean() < 0.01
 
 
 def test_jitter_walks_every_texel_of_the_block_and_starts_at_the_centre():

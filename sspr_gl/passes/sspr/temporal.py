@@ -136,14 +136,17 @@ class TemporalPass:
             sampling: Sampling) -> None:
         """Blend into targets.blended and swap it with targets.history. With no previous view the
         blend is this frame's reflection alone."""
+        shift = sampling.target_shift(targets.size, frame.size)
+        # Every pixel on its texel's sample: the shader reads less, and needs no spread.
+        on_samples = targets.layout.history == targets.size and not any(shift)
         # It reads no projection buffer and no source's sample: the layout compiles nothing in it.
-        shader = self.shaders({"RECORD_REJECTION": int(targets.rejection is not None)})
+        shader = self.shaders({"RECORD_REJECTION": int(targets.rejection is not None), "ON_SAMPLES": int(on_samples)})
         set_uniforms(shader, {
             "rt_size": targets.size,
             "history_weight": params.temporal_history if previous is not None else 0.0,
             "most_samples": params.temporal_history / (1.0 - params.temporal_history),
-            "history_doubt": HISTORY_DOUBT, "sample_spread": SAMPLE_SPREAD,
-            "target_shift": sampling.target_shift(targets.size, frame.size),
+            "history_doubt": HISTORY_DOUBT, "target_shift": shift,
+            **({} if on_samples else {"sample_spread": SAMPLE_SPREAD}),
         })
         targets.reflection.use(TextureUnit.REFLECTION)
         targets.history.use(TextureUnit.HISTORY)
