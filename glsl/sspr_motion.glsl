@@ -10,6 +10,7 @@
 // A motion that leaves every uv (the texel's centre lies inside [0, 1]): the last frame did not see
 // the point, or nothing shows there. Farther motions are clamped to it, so the texture holds no
 // infinity where a point was near the last eye's plane.
+// Clear fills the texels that show nothing with it (sspr/targets.py's, which a test holds equal).
 const float MOTION_OFF_SCREEN = 2.0;
 
 uniform mat4 history_clip_from_ndc;  // a point's image in the last frame (view.py)

@@ -145,12 +145,8 @@ void main() {
     if (any(greaterThanEqual(texel, rt_size))) return;
 
     uint winner = shown_winner(texel);
-    if (winner == EMPTY_HASH) {
-#if HISTORY_MOTION
-        imageStore(motion, texel, vec4(MOTION_OFF_SCREEN));
-#endif
-        return;  // nothing projected here: keeps Clear's transparent black
-    }
+    // Nothing projected here: keeps Clear's transparent black, and its motion off every screen.
+    if (winner == EMPTY_HASH) return;
     ivec2 source = winner_source(winner);
 #if SURFACE_READ || HISTORY_MOTION
     vec4 point = source_point(scene_depth, source, rt_size, textureSize(scene_depth, 0));  // its sample's

@@ -17,6 +17,7 @@ from sspr_gl.frame import Renderer
 from sspr_gl.gl.memory import held_memory
 from sspr_gl.params import COLOR_READS, SPECS
 from sspr_gl.passes.sspr.resolve import CENTRES, ResolvePass, Sampling
+from sspr_gl.passes.sspr.targets import MOTION_OFF_SCREEN
 from sspr_gl.passes.sspr.temporal import CUT_DEGREES, History, sample_offset
 from sspr_gl.scene.loader import load_scene_text
 from sspr_gl.tools import metrics, motion
@@ -121,7 +122,8 @@ def test_resolve_writes_where_each_texels_point_was_in_the_last_frame(renderer, 
     nothing = frame.buffers["reflection"][..., 3] == 0
     assert nothing.sum() > 500
     off_screen = re.search(r"MOTION_OFF_SCREEN = ([0-9.]+);", (resources.glsl_dir() / "sspr_motion.glsl").read_text())
-    assert (moved[nothing] == float(off_screen.group(1))).all()
+    assert float(off_screen.group(1)) == MOTION_OFF_SCREEN  # what Clear fills the texels that show nothing with
+    assert (moved[nothing] == MOTION_OFF_SCREEN).all()
 
 
 def test_an_upsampling_history_of_a_still_camera_converges_to_the_frame_upsampled(renderer):

@@ -2,7 +2,8 @@
 
 Reads: nothing.
 Writes: every layer of targets.projection <- the empty value 0xFFFFFFFF (the passes after it
-        keep minimums); targets.reflection <- (0, 0, 0, 0).
+        keep minimums); targets.reflection <- (0, 0, 0, 0); with a history, targets.motion <-
+        MOTION_OFF_SCREEN (what a texel that shows nothing has: Resolve writes only the others).
 
 glClearTexImage (the image) and glClearBufferData (the storage buffer) fill memory at the
 driver's speed: on llvmpipe about 30 times faster than a compute shader storing the same value
@@ -16,16 +17,19 @@ import ctypes
 
 from ...gl.bindings import StorageBinding
 from ...gl.raw import gl_function, no_collection
-from .targets import EMPTY_HASH, SSPRTargets
+from .targets import EMPTY_HASH, MOTION_OFF_SCREEN, SSPRTargets
 
 GL_SHADER_STORAGE_BUFFER = 0x90D2
 GL_R32UI = 0x8236
 GL_RED_INTEGER = 0x8D94
+GL_RG = 0x8227
 GL_RGBA = 0x1908
+GL_FLOAT = 0x1406
 GL_UNSIGNED_INT = 0x1405
 GL_UNSIGNED_BYTE = 0x1401
 
 EMPTY = ctypes.c_uint32(EMPTY_HASH)
+NO_MOTION = (ctypes.c_float * 2)(MOTION_OFF_SCREEN, MOTION_OFF_SCREEN)
 
 
 def _clear_texture(texture, data_format: int, data_type: int, value) -> None:
@@ -46,3 +50,5 @@ class ClearPass:
         else:
             _clear_texture(targets.projection, GL_RED_INTEGER, GL_UNSIGNED_INT, ctypes.byref(EMPTY))
         _clear_texture(targets.reflection, GL_RGBA, GL_UNSIGNED_BYTE, None)
+        if targets.layout.history is not None:
+            _clear_texture(targets.motion, GL_RG, GL_FLOAT, ctypes.byref(NO_MOTION))

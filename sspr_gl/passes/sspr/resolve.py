@@ -7,7 +7,8 @@ Reads: the winner layer of targets.projection (the hash, or the exact encoding's
        mirrors of this frame and the last.
 Writes: targets.reflection, premultiplied RGBA: the winning source's colour (at its sample, or
         where the texel's mirror ray meets its surface) times its fade (found from the source's
-        position), and alpha = fade. Texels no source reached keep Clear's (0, 0, 0, 0).
+        position), and alpha = fade. Texels no source reached keep Clear's (0, 0, 0, 0), and with a
+        history its motion off every screen.
         With a temporal history, targets.motion: where each texel's shown point was in the last
         frame's view (glsl/sspr_motion.glsl), which the temporal pass reads.
 """

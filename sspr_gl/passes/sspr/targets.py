@@ -15,6 +15,9 @@ from ...params import Params
 from ..targets import reflection_texture, scaled_size
 
 EMPTY_HASH = 0xFFFFFFFF
+# The motion of a texel that shows nothing, or whose point the last frame did not see
+# (glsl/sspr_motion.glsl's, which Clear fills the motion with).
+MOTION_OFF_SCREEN = 2.0
 # The largest RT side each encoding can address (glsl/sspr_hash.glsl): the seed's hash keeps 12
 # bits per source coordinate, the exact encoding's source record 16.
 MAX_RT_SIDE = {"seed": 4096, "exact": 65536}
