@@ -16,8 +16,8 @@ def creations(ctx, monkeypatch):
     return made
 
 
-def test_frames_make_no_gpu_objects(renderers, creations):
-    renderer = renderers("default")
+def test_frames_make_no_gpu_objects(ctx, creations):
+    renderer = Renderer(ctx, load_scene("default"))  # its own: it counts the shader variants it compiles
     params = renderer.scene.params.replace(rt_scale=2)
     renderer.draw((64, 48), params)
     creations.clear()
