@@ -7,10 +7,10 @@
 // centres and blurs nothing) and clamped to the box of this frame's RT texel under the pixel and
 // its four neighbours, as temporal anti-aliasing does: whatever the history shows that this frame has
 // nowhere near (a disocclusion, a moved object, a change of light) is cut back to what is here.
-// Pixels whose point the last frame did not see on its screen, or that show nothing with nothing
-// shown around them either, take this frame alone. The blend is a running mean of the frames a
-// pixel gathered, up to w / (1 - w) of them, then an exponential blend of weight w
-// (temporal_history).
+// Pixels whose point the last frame did not see on its screen take this frame alone, and so do
+// pixels over a texel that shows nothing, but for those between the samples at a reflection's
+// outline (motion_near). The blend is a running mean of the frames a pixel gathered, up to
+// w / (1 - w) of them, then an exponential blend of weight w (temporal_history).
 //
 // Upsampling. An RT coarser than the screen holds one sample per block of pixels, on a grid fixed
 // to the screen: as the camera moves, the reflected content slides under it and every upsampled
@@ -37,7 +37,7 @@ layout(r8, binding = IMAGE_OUTPUT_EXTRA) uniform writeonly image2D rejection;
 uniform ivec2 rt_size;
 uniform float history_weight;        // temporal_history, 0 where the history is not usable
 uniform float most_samples;          // the most samples' worth a pixel's history keeps: w / (1 - w)
-uniform float history_doubt;         // the difference from this frame at which the history is dropped
+uniform float history_doubt;         // the difference from this frame at a sample at which the history is dropped
 // How this frame's share falls with the distance, in pixels, from the pixel to the nearest RT
 // sample (temporal.py): exp(-(distance / sample_spread)^2), full at the sample.
 uniform float sample_spread;
@@ -55,20 +55,24 @@ const int FIRST_IN_BOX = 0;
 #endif
 const float LEAST_DOUBT = 0.5;      // of a difference from this frame far from its samples (below)
 
-// The motion of the pixel's texel, or where that texel shows nothing (it has none) but this frame
-// read bilinearly at the pixel shows something, and the texel's sample is not at the pixel, of a
-// texel of that read that shows something (the pixel's side of its texel first): at a reflection's
-// outline, whether the texel nearest a pixel between the samples is covered changes from frame to
-// frame (with the jitter, or as the content slides under the RT's grid), and a pixel that dropped
-// its history each time it is not would flicker along the outline. A pixel this frame samples
-// nothing at shows nothing.
+// Where what the pixel shows was in the last frame, as a motion: its texel's. At a reflection's
+// outline, whether the texel nearest a pixel between the samples shows something changes from
+// frame to frame (with the jitter, or as the content slides under the RT's grid), and a pixel that
+// dropped its history each time it does not would flicker along the outline. So where the texel
+// shows nothing (Clear left it no motion) but the bilinear read at the pixel shows something, a
+// pixel not on the texel's sample takes the motion of a texel of that read that shows something,
+// the pixel's side first. On its sample, this frame saw nothing there: it shows nothing.
 vec2 motion_near(ivec2 texel, vec2 on_grid, bool shows, bool on_sample) {
     vec2 motion = texelFetch(motions, texel, 0).xy;
 #if !ON_SAMPLES
-    if (motion.x < MOTION_OFF_SCREEN || !shows || on_sample) return motion;
-    ivec2 side = ivec2(on_grid.x < float(texel.x) + 0.5 ? -1 : 1, on_grid.y < float(texel.y) + 0.5 ? -1 : 1);
+    // A shown texel's motion can be off the screen too (the last eye did not see its point).
+    if (motion.x < MOTION_OFF_SCREEN || !shows || on_sample || texelFetch(current, texel, 0).a > 0.0) return motion;
+    ivec2 side = ivec2(sign(on_grid - (vec2(texel) + 0.5)));  // 0 on the texel's centre: no weight that way
     for (int k = 0; k < 3 && motion.x >= MOTION_OFF_SCREEN; ++k) {
         ivec2 step = k == 0 ? ivec2(side.x, 0) : k == 1 ? ivec2(0, side.y) : side;
+        if (step.x == 0 || step.y == 0) {
+            if (k == 2 || step == ivec2(0)) continue;  // the diagonal with no weight, or the texel itself
+        }
         motion = texelFetch(motions, clamp(texel + step, ivec2(0), rt_size - 1), 0).xy;
     }
 #endif
@@ -121,12 +125,12 @@ void main() {
             vec4 kept = clamp(past, low, high);
             // Where what is kept still differs from this frame by much, it is most likely another
             // surface (a moved object's, at its edge, where the box holds both): trust it less,
-            // down to not at all at a difference of history_doubt (temporal.py).
+            // down to not at all at a difference of history_doubt (temporal.py) at a sample.
             // This frame's value is a sample only as much as a sample lies near the pixel: far from
             // every sample (upsampling, jitter) it is the RT interpolated, which the detail the
             // history gathered between the samples differs from without being another surface. Such
             // a difference counts down to LEAST_DOUBT of its size, not less: a moved object's ghost
-            // differs by far more than interpolation does, and goes within a frame.
+            // differs by far more than interpolation does, and goes by the second frame.
             vec4 difference = abs(kept - here);
             float doubt = max(max(difference.r, difference.g), max(difference.b, difference.a))
                         * max(nearness, LEAST_DOUBT);

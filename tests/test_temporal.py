@@ -16,6 +16,7 @@ from sspr_gl import resources
 from sspr_gl.frame import Renderer
 from sspr_gl.gl.memory import held_memory
 from sspr_gl.params import COLOR_READS, SPECS
+from sspr_gl.passes.compute import ShaderVariants
 from sspr_gl.passes.sspr.resolve import CENTRES, ResolvePass, Sampling
 from sspr_gl.passes.sspr.targets import MOTION_OFF_SCREEN
 from sspr_gl.passes.sspr.temporal import CUT_DEGREES, History, sample_offset
@@ -121,9 +122,13 @@ def test_resolve_writes_where_each_texels_point_was_in_the_last_frame(renderer, 
     np.testing.assert_allclose(moved[own], expected, atol=1e-5)
     nothing = frame.buffers["reflection"][..., 3] == 0
     assert nothing.sum() > 500
-    off_screen = re.search(r"MOTION_OFF_SCREEN = ([0-9.]+);", (resources.glsl_dir() / "sspr_motion.glsl").read_text())
-    assert float(off_screen.group(1)) == MOTION_OFF_SCREEN  # what Clear fills the texels that show nothing with
+    assert (nothing & (first.buffers["reflection"][..., 3] > 0)).any()  # Clear, not a fresh texture, empties them
     assert (moved[nothing] == MOTION_OFF_SCREEN).all()
+
+
+def test_clear_fills_the_motion_with_the_shaders_off_screen_value():
+    off_screen = re.search(r"MOTION_OFF_SCREEN = ([0-9.]+);", (resources.glsl_dir() / "sspr_motion.glsl").read_text())
+    assert float(off_screen.group(1)) == MOTION_OFF_SCREEN
 
 
 def test_an_upsampling_history_of_a_still_camera_converges_to_the_frame_upsampled(renderer):
@@ -189,24 +194,50 @@ def test_a_moved_object_leaves_no_ghost_after_a_few_frames(renderer, ctx):
     assert (errors[-1] > 0.1).mean() < 0.001  # within four frames the old place is gone
 
 
-def test_an_upsampling_history_drops_a_moved_objects_ghost_within_a_frame(renderer, ctx):
+def test_an_upsampling_history_drops_a_moved_objects_ghost_by_the_second_frame(renderer, ctx):
     """Far from this frame's samples the history is doubted less (an interpolated frame differs
-    from the detail gathered between its samples), but not so little that a moved object's old
-    place lingers: one frame after the move, the old place shows what a history that never saw
-    the object there converges to, the frame itself upsampled."""
+    from the detail gathered between its samples), but not so little that a moved object lingers:
+    by the second frame after the move, where it was and where it is show what a history that
+    never saw it elsewhere converges to, the frame itself upsampled."""
     params = with_history(renderer, 0.9, rt_scale=4, temporal_upsampling="on", noise_intensity=0.0)
     for _ in range(8):
         before = renderer.render(SIZE, params).final
     moved = renderer.scene.with_object_moved("box", (0.6, 0.0, 0.0))
     renderer.use_scene(moved)
-    without = Renderer(ctx, renderer.scene)
+    without = Renderer(ctx, renderer.scene)  # moved the same way, so stored from the same origin
     without.use_scene(moved)
     fresh = without.render(SIZE, params.replace(temporal_history=0.0)).final.astype(float)
-    old_place = np.abs(before - fresh).max(axis=-1) > 0.1
-    assert old_place.mean() > 0.05  # the move shows
+    changed = np.abs(before - fresh).max(axis=-1) > 0.1  # the object's old place and its new one
+    assert changed.mean() > 0.05  # the move shows
     renderer.render(SIZE, params)
     after = renderer.render(SIZE, params).final
-    assert (np.abs(after - fresh).max(axis=-1)[old_place] > 0.1).mean() < 0.01
+    assert (np.abs(after - fresh).max(axis=-1)[changed] > 0.1).mean() < 0.01
+
+
+@pytest.mark.parametrize("rt_scale", [1, 4])
+def test_a_history_on_its_samples_blends_as_the_general_pass_does(ctx, rt_scale, monkeypatch):
+    """With every pixel on its texel's sample (a history at the RT's size, its grid unmoved) the
+    pass compiles to read each texel once and directly (ON_SAMPLES): frames the same, bit for
+    bit, as the general pass's along a dolly."""
+    compiled = []
+    general = ShaderVariants.__call__
+
+    def frames():
+        renderer = Renderer(ctx, load_scene_text(textwrap.dedent(BOX_SCENE.format(extra="")), "box"))
+        params = with_history(renderer, 0.8, rt_scale=rt_scale)
+        return [renderer.render(SIZE, params, camera).final for camera in motion.dolly(renderer.scene.camera, 4)]
+
+    def recorded(self, defines):
+        compiled.append(defines.get("ON_SAMPLES"))
+        return general(self, defines)
+    monkeypatch.setattr(ShaderVariants, "__call__", recorded)
+    on_samples = frames()
+    assert 1 in compiled
+    monkeypatch.setattr(ShaderVariants, "__call__",
+                        lambda self, defines: general(self, {**defines, "ON_SAMPLES": 0} if "ON_SAMPLES" in defines
+                                                      else defines))
+    everywhere = frames()
+    assert all(np.array_equal(a, b) for a, b in zip(on_samples, everywhere, strict=True))
 
 
 def test_jitter_walks_every_texel_of_the_block_and_starts_at_the_centre():

@@ -19,7 +19,8 @@ same barrier); the floor pass and the next frame's temporal pass sample its imag
 (TEXTURE_FETCH again), and before it writes, the texture it writes must be done with as the last
 frame's history (SHADER_IMAGE_ACCESS, which also orders earlier reads before later image stores).
 After it the same bit orders its reads of the motion before the next frame's Resolve stores
-there, where no Project runs between them. The
+there, where no Project runs between them (the next frame's Clear, a GL command, comes after its
+reads in GL's own order). The
 scene pass draws colour and depth through a framebuffer before Project and Resolve sample them;
 GL orders framebuffer writes before later texture fetches, so that needs no barrier.
 """

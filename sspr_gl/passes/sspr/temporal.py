@@ -1,7 +1,9 @@
 """SSPR temporal history (glsl/sspr_temporal.comp), when temporal_history > 0.
 
 Reads: Resolve's reflection of this frame and targets.motion (where each texel's shown point was
-       in the last frame's view, as Resolve found it from the texel's source); targets.history
+       in the last frame's view, as Resolve found it from the texel's source; Clear's
+       MOTION_OFF_SCREEN where nothing shows, where a pixel at a reflection's outline between the
+       samples reads a neighbouring texel's instead); targets.history
        and targets.history_samples, the last frame's blend and how many samples' worth each of
        its pixels holds.
 Writes: targets.blended (half-float RGBA) and targets.blended_samples: this frame's reflection
@@ -47,8 +49,9 @@ from .targets import SSPRTargets
 # camera looks at in a frame crosses the scene in a few frames.
 CUT_DEGREES = 15.0
 CUT_DISTANCE = 0.25  # of the last camera's distance to its target
-# A clamped history that still differs from this frame's texel by this much (in any channel) is
-# dropped, and trusted in proportion below it (glsl/sspr_temporal.comp).
+# A clamped history that still differs from this frame's texel by this much (in any channel) at a
+# sample is dropped, and trusted in proportion below it; between the samples the difference counts
+# less (glsl/sspr_temporal.comp).
 HISTORY_DOUBT = 0.5
 # How far from an RT texel's sample, in pixels, this frame still counts in full at RT scales
 # above 1: its share falls as exp(-(distance / SAMPLE_SPREAD)^2) (glsl/sspr_temporal.comp).
