@@ -74,13 +74,17 @@ def vector_argument(text: str) -> tuple[float, float, float]:
     return values
 
 
+# More frames, runs, cameras or trials than any session runs: a count past it is a slip of the keys.
+MOST_COUNT = 1_000_000
+
+
 def positive_int_argument(text: str) -> int:
     try:
         value = int(text)
     except ValueError:
         value = 0
-    if value < 1:
-        raise argparse.ArgumentTypeError(f"expected a whole number of at least 1, got {text!r}")
+    if not 1 <= value <= MOST_COUNT:
+        raise argparse.ArgumentTypeError(f"expected a whole number from 1 to {MOST_COUNT:,}, got {text!r}")
     return value
 
 

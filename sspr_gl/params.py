@@ -195,6 +195,15 @@ for _field in dataclasses.fields(Params):
     SPECS[_field.name] = Spec(_field.name, *_field.metadata["spec"])
 
 
+def is_finite(value: int | float) -> bool:
+    """math.isfinite for any TOML number: an integer too large for a float is not finite either
+    (math.isfinite raises for it)."""
+    try:
+        return math.isfinite(value)
+    except OverflowError:
+        return False
+
+
 def coerce(spec: Spec, value, where: str):
     """Check `value` (as a TOML or Python value) against `spec`; return it in canonical form."""
 
@@ -204,7 +213,7 @@ def coerce(spec: Spec, value, where: str):
     def number(v):
         if isinstance(v, bool) or not isinstance(v, (int, float)):
             fail(f"a number in {spec.range_text()}")
-        if not math.isfinite(v) or not spec.low <= v <= spec.high:
+        if not is_finite(v) or not spec.low <= v <= spec.high:
             fail(f"a number in {spec.range_text()}")
         return float(v)
 

@@ -41,6 +41,8 @@ PRIMITIVES = {
     "sphere of 12 subdivisions": ('shape = "sphere"\nsubdivisions = 12', "subdivisions = 12", "at most 1,000,000"),
     "cylinder of 10^8 sections": ('shape = "cylinder"\nsections = 100000000', "sections", "100000000"),
     "torus past the cap": ('shape = "torus"\nsections = 2000', "sections = 2000", "at most 1,000,000"),
+    "sphere past a float's count": ('shape = "sphere"\nsubdivisions = 1000000', "subdivisions = 1000000",
+                                    "over 1e308"),
 }
 
 
@@ -90,6 +92,7 @@ FLAGS = {
     "huge coordinate": (["render", "--camera-pos", "1e300,0,0"], "argument --camera-pos: expected three numbers"),
     "negative size": (["render", "--size", "-5x10"], "argument --size: width and height must be"),
     "zero budget": (["tune", "--budget-ms", "0"], "argument --budget-ms"),
+    "trials past any session": (["tune", "--trials", "99999999999"], "argument --trials: expected a whole number"),
 }
 
 
@@ -120,6 +123,8 @@ SCENES = {
     "huge scale": ('[[objects]]\nname = "giant"\nshape = "box"\nscale = 1e30\n', "'giant'", "scale"),
     "object pushed out": ('[[objects]]\nname = "far_box"\nshape = "box"\nscale = 1e9\nposition = [9e8, 0, 0]\n',
                           "'far_box'", "reaches"),
+    "an integer past a float": (f"[floor]\nheight = {'9' * 400}\n", "[floor] height", "expected a number"),
+    "a mesh past a float": ('[[objects]]\nname = "spike"\nmesh = "spike.obj"\n', "'spike'", "reaches"),
 }
 
 
@@ -129,8 +134,26 @@ def test_values_float32_cannot_hold_are_refused_by_key(tmp_path, case):
     camera = {"far plane past the world": "far = 1e12\n", "near too small for far": "near = 1e-300\n"}.get(case, "")
     scene = tmp_path / "big.toml"
     scene.write_text(SCENE_HEAD.replace("target = [0, 0, 0]\n", "target = [0, 0, 0]\n" + camera) + extra)
+    (tmp_path / "spike.obj").write_text("v 0 0 0\nv 1e39 0 0\nv 0 1 0\nf 1 2 3\n")  # trimesh warns on it
     code, stderr = run_in_process(["render", str(scene), "--out", str(tmp_path / "out"), "--size", "32x24"])
     refused(code, stderr, "big.toml", *(fragment for fragment in fragments if fragment))
+
+
+def test_a_preset_integer_past_a_float_is_refused_by_key(tmp_path):
+    preset = tmp_path / "big.toml"
+    preset.write_text(f"[sspr]\nfade_vertical = {'9' * 400}\n")
+    code, stderr = run_in_process(["render", "--preset", str(preset), "--out", str(tmp_path / "out"),
+                                   "--size", "32x24"])
+    refused(code, stderr, "[sspr] fade_vertical")
+
+
+def test_a_text_mesh_not_in_utf8_loads(tmp_path):
+    """An OBJ with a Latin-1 comment is a valid mesh: trimesh reads it with charset-normalizer."""
+    (tmp_path / "cafe.obj").write_bytes("# caf\u00e9\nv -1 0 -1\nv 1 0 -1\nv 0 1 -1\nf 1 2 3\n".encode("latin-1"))
+    scene = tmp_path / "cafe.toml"
+    scene.write_text(SCENE_HEAD + '[[objects]]\nname = "sign"\nmesh = "cafe.obj"\n')
+    code, stderr = run_in_process(["render", str(scene), "--out", str(tmp_path / "out"), "--size", "32x24"])
+    assert code == 0, stderr
 
 
 def test_a_render_removes_what_an_earlier_run_left_and_it_does_not_write(tmp_path):

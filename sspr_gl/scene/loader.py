@@ -20,6 +20,7 @@ from __future__ import annotations
 
 import math
 import tomllib
+import warnings
 from pathlib import Path
 
 import numpy as np
@@ -184,7 +185,8 @@ def _read_object(table: Table, base_dir: Path) -> SceneObject:
         triangles = spec.triangles(**args)
         if triangles > primitives.MAX_TRIANGLES:
             asked = ", ".join(f"{key} = {value}" for key, value in args.items() if isinstance(value, int))
-            raise UserError(f"{table.where}: {asked} makes {triangles:.3g} triangles; a primitive may have at "
+            many = f"{triangles:.3g}" if params_module.is_finite(triangles) else "over 1e308"
+            raise UserError(f"{table.where}: {asked} makes {many} triangles; a primitive may have at "
                             f"most {primitives.MAX_TRIANGLES:,} (use a mesh file for more)")
         mesh = primitives.build(shape, args)
     else:
@@ -212,7 +214,10 @@ def _load_mesh_file(table: Table, base_dir: Path) -> trimesh.Trimesh:
     if not path.is_file():
         raise UserError(f"{table.where} mesh: file not found: {path}")
     try:
-        mesh = trimesh.load(path, force="mesh")
+        # Coordinates beyond a float's reach warn inside trimesh; the world's bounds reject them after.
+        with np.errstate(all="ignore"), warnings.catch_warnings():
+            warnings.simplefilter("ignore", RuntimeWarning)
+            mesh = trimesh.load(path, force="mesh")
     except Exception as error:  # trimesh raises many types, one per file format
         raise UserError(f"{table.where} mesh: cannot load {path}: {error}") from None
     if not isinstance(mesh, trimesh.Trimesh) or len(mesh.faces) == 0:
@@ -276,7 +281,7 @@ class Table:
 
     def _check_number(self, value, key, low, high, low_open, high_open) -> float:
         low, high = max(low, -WORLD_LIMIT), min(high, WORLD_LIMIT)
-        ok = (not isinstance(value, bool) and isinstance(value, (int, float)) and math.isfinite(value)
+        ok = (not isinstance(value, bool) and isinstance(value, (int, float)) and params_module.is_finite(value)
               and (low < value if low_open else low <= value)
               and (value < high if high_open else value <= high))
         if not ok:
