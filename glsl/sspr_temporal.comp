@@ -70,9 +70,8 @@ vec2 motion_near(ivec2 texel, vec2 on_grid, bool shows, bool on_sample) {
     ivec2 side = ivec2(sign(on_grid - (vec2(texel) + 0.5)));  // 0 on the texel's centre: no weight that way
     for (int k = 0; k < 3 && motion.x >= MOTION_OFF_SCREEN; ++k) {
         ivec2 step = k == 0 ? ivec2(side.x, 0) : k == 1 ? ivec2(0, side.y) : side;
-        if (step.x == 0 || step.y == 0) {
-            if (k == 2 || step == ivec2(0)) continue;  // the diagonal with no weight, or the texel itself
-        }
+        // Not the texel itself, nor a diagonal with no weight (it is an axis's step again).
+        if (step == ivec2(0) || (k == 2 && (side.x == 0 || side.y == 0))) continue;
         motion = texelFetch(motions, clamp(texel + step, ivec2(0), rt_size - 1), 0).xy;
     }
 #endif

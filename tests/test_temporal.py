@@ -180,15 +180,21 @@ def test_against_an_antialiased_reference_a_history_at_rt_scale_1_flickers_less(
     assert reference["flicker"] == 0.0 and reference["flicker_antialiased"] > 0.0
 
 
-def test_a_moved_object_leaves_no_ghost_after_a_few_frames(renderer, ctx):
-    params = with_history(renderer, 0.9)
-    for _ in range(6):
-        before = renderer.render(SIZE, params).reflection
+def moved_box(renderer, ctx) -> Renderer:
+    """Move the test scene's box in `renderer`'s scene; a renderer of the moved scene of its own,
+    with no history."""
     moved = renderer.scene.with_object_moved("box", (0.6, 0.0, 0.0))
     renderer.use_scene(moved)
     without = Renderer(ctx, renderer.scene)  # moved the same way, so stored from the same origin
     without.use_scene(moved)
-    fresh = without.render(SIZE, params.replace(temporal_history=0.0)).reflection
+    return without
+
+
+def test_a_moved_object_leaves_no_ghost_after_a_few_frames(renderer, ctx):
+    params = with_history(renderer, 0.9)
+    for _ in range(6):
+        before = renderer.render(SIZE, params).reflection
+    fresh = moved_box(renderer, ctx).render(SIZE, params.replace(temporal_history=0.0)).reflection
     assert (np.abs(before - fresh).max(axis=-1) > 0.1).mean() > 0.01  # the move shows
     errors = [np.abs(renderer.render(SIZE, params).reflection - fresh).max(axis=-1) for _ in range(4)]
     assert (errors[-1] > 0.1).mean() < 0.001  # within four frames the old place is gone
@@ -202,11 +208,7 @@ def test_an_upsampling_history_drops_a_moved_objects_ghost_by_the_second_frame(r
     params = with_history(renderer, 0.9, rt_scale=4, temporal_upsampling="on", noise_intensity=0.0)
     for _ in range(8):
         before = renderer.render(SIZE, params).final
-    moved = renderer.scene.with_object_moved("box", (0.6, 0.0, 0.0))
-    renderer.use_scene(moved)
-    without = Renderer(ctx, renderer.scene)  # moved the same way, so stored from the same origin
-    without.use_scene(moved)
-    fresh = without.render(SIZE, params.replace(temporal_history=0.0)).final.astype(float)
+    fresh = moved_box(renderer, ctx).render(SIZE, params.replace(temporal_history=0.0)).final.astype(float)
     changed = np.abs(before - fresh).max(axis=-1) > 0.1  # the object's old place and its new one
     assert changed.mean() > 0.05  # the move shows
     renderer.render(SIZE, params)
