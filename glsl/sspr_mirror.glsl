@@ -309,6 +309,30 @@ bool keep_facing_part(inout vec2 c0, inout vec2 c1, inout vec2 c2, inout vec2 c3
     return true;
 }
 
+// Where a source's own sample's mirror image lands (in target texels), its homogeneous NDC point
+// and its height above the plane: false where it reflects nothing (background, at or under the
+// plane, an image behind the mirror's eye, or one too far off the screen for its quadrilateral to
+// reach it). The list of sources Project runs over holds the RT texels where this is true
+// (glsl/sspr_sources.comp).
+bool source_image(ivec2 source, ivec2 rt_size, ivec2 full_size, out vec4 ndc_point, out float height,
+                  out vec2 centre) {
+    ivec2 mid = sampled_texel(source, rt_size, full_size);
+    float depth = texelFetch(scene_depth, mid, 0).r;
+    if (is_background(depth)) return false;
+    ndc_point = vec4((vec2(mid) + 0.5) / vec2(full_size) * 2.0 - 1.0, depth, 1.0);
+    height = height_above_plane(ndc_point);
+    // At or under the plane no mirror shows it; a hair above it (a small fraction of a texel's
+    // footprint there: geometry lying in the plane, lifted by depth error), it would only
+    // reflect onto itself (project.py).
+    if (!off_the_plane(ndc_point, height)) return false;
+    vec4 clip = mirror_clip_from_ndc * ndc_point;
+    if (clip.w <= 0.0) return false;
+    centre = stretched_target(clip, height, rt_size);
+    // No corner lies farther from the image than the neighbours' images do (at most MAX_IMAGE_STEP
+    // apart): an image farther off the screen covers nothing on it.
+    return all(greaterThanEqual(centre, vec2(-MAX_IMAGE_STEP))) && all(lessThanEqual(centre, vec2(rt_size) + MAX_IMAGE_STEP));
+}
+
 // False where the source reflects nothing: background, at or under the plane, an image behind the
 // camera, turned away from the mirror, or off the screen. Else its height and the corners of the
 // quadrilateral it covers, in target texels, in the order (-,-), (+,-), (+,+), (-,+) of source x
@@ -331,22 +355,10 @@ bool mirror_footprint(ivec2 source, ivec2 rt_size, out float height, out vec2 c0
     vec2 at_high = (edge_high - vec2(sample_x.y, sample_y.y)) / (vec2(sample_x.z, sample_y.z) - vec2(sample_x.y, sample_y.y));
 
     // The source itself.
-    float depth = texelFetch(scene_depth, mid, 0).r;
-    if (is_background(depth)) return false;
-    vec4 ndc_point = vec4(xs.y, ys.y, depth, 1.0);
-    height = height_above_plane(ndc_point);
-    // At or under the plane no mirror shows it; a hair above it (a small fraction of a texel's
-    // footprint there: geometry lying in the plane, lifted by depth error), it would only
-    // reflect onto itself (project.py).
-    if (!off_the_plane(ndc_point, height)) return false;
-    vec4 clip = mirror_clip_from_ndc * ndc_point;
-    if (clip.w <= 0.0) return false;
-    vec2 centre = stretched_target(clip, height, rt_size);
-    // No corner lies farther from the image than the neighbours' images do (at most MAX_IMAGE_STEP
-    // apart): an image farther off the screen covers nothing on it.
-    if (any(lessThan(centre, vec2(-MAX_IMAGE_STEP))) || any(greaterThan(centre, vec2(rt_size) + MAX_IMAGE_STEP))) {
-        return false;
-    }
+    vec4 ndc_point;
+    vec2 centre;
+    if (!source_image(source, rt_size, full_size, ndc_point, height, centre)) return false;
+    float depth = ndc_point.z;
     vec4 n11 = vec4(centre, depth, 1.0);
 
     // Its eight neighbours.

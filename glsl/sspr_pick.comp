@@ -1,18 +1,19 @@
 #version 430
 // SSPR Pick (exact encoding only): after Project has left each texel the least height that
-// reached it, every source finds its coverage again and, where its own height is that least
+// reached it, every listed source finds its coverage again and, where its own height is that least
 // height, records itself in layer 1. Ties (equal heights) go to the smallest packed source, so
 // the result does not depend on the order the invocations run in.
-layout(local_size_x = GROUP_SIZE, local_size_y = GROUP_SIZE) in;
+layout(local_size_x = LIST_GROUP_SIZE) in;
 #include "sspr_hash.glsl"
 #include "sspr_projection.glsl"
 #include "sspr_mirror.glsl"
+#include "sspr_sources.glsl"
 
 void main() {
-    ivec2 source = ivec2(gl_GlobalInvocationID.xy);
+    ivec2 source;
     float height;
     vec2 c0, c1, c2, c3;
-    if (!mirror_footprint(source, rt_size, height, c0, c1, c2, c3)) return;
+    if (!listed_source(source) || !mirror_footprint(source, rt_size, height, c0, c1, c2, c3)) return;
 
     uint key = floatBitsToUint(height);
     ivec2 first, last;

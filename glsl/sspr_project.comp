@@ -1,19 +1,21 @@
 #version 430
-// SSPR Project (the seed's DrawProjectBuffer): one invocation per RT texel, the *source*. Mirrors
-// the world point under it about the plane and writes its key, by atomic min, into every target
-// texel its quadrilateral covers (sspr_mirror.glsl): the seed's hash, or (exact) its height above
-// the plane. Where several sources cover one texel the lowest key wins: the one nearest the plane,
-// which a mirror shows in front.
-layout(local_size_x = GROUP_SIZE, local_size_y = GROUP_SIZE) in;
+// SSPR Project (the seed's DrawProjectBuffer): one invocation per *source*, an RT texel whose
+// sample reflects something (listed by sspr_sources.comp: on most screens a small part of the
+// RT). Mirrors the world point under it about the plane and writes its key, by atomic min, into
+// every target texel its quadrilateral covers (sspr_mirror.glsl): the seed's hash, or (exact) its
+// height above the plane. Where several sources cover one texel the lowest key wins: the one
+// nearest the plane, which a mirror shows in front.
+layout(local_size_x = LIST_GROUP_SIZE) in;
 #include "sspr_hash.glsl"
 #include "sspr_projection.glsl"
 #include "sspr_mirror.glsl"
+#include "sspr_sources.glsl"
 
 void main() {
-    ivec2 source = ivec2(gl_GlobalInvocationID.xy);
+    ivec2 source;
     float height;
     vec2 c0, c1, c2, c3;
-    if (!mirror_footprint(source, rt_size, height, c0, c1, c2, c3)) return;
+    if (!listed_source(source) || !mirror_footprint(source, rt_size, height, c0, c1, c2, c3)) return;
 
 #if ENCODING_EXACT
     uint key = floatBitsToUint(height);

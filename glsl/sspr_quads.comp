@@ -2,18 +2,19 @@
 // SSPR quadrilaterals, for the dump only (sspr/quads.py): each source's mirrored quadrilateral as
 // Project finds it (sspr_mirror.glsl, the same code and uniforms), so that numpy can see which
 // texels a source covers and why, without a second implementation of the mirror.
-layout(local_size_x = GROUP_SIZE, local_size_y = GROUP_SIZE) in;
+layout(local_size_x = LIST_GROUP_SIZE) in;
 #include "sspr_projection.glsl"
 #include "sspr_mirror.glsl"
+#include "sspr_sources.glsl"
 
 // Per source, row by row: covers (1 or 0), its height above the plane, then its corners (x, y)
 // in target texels in the order (-,-), (+,-), (+,+), (-,+) of source x and y; all 0 where it
-// covers nothing.
+// covers nothing (the pass makes the buffer zero: a source not listed writes nothing).
 layout(std430, binding = STORAGE_QUADS) writeonly buffer Quads { float quads[]; };
 
 void main() {
-    ivec2 source = ivec2(gl_GlobalInvocationID.xy);
-    if (any(greaterThanEqual(source, rt_size))) return;
+    ivec2 source;
+    if (!listed_source(source)) return;
     float height;
     vec2 c0, c1, c2, c3;
     bool covers_some = mirror_footprint(source, rt_size, height, c0, c1, c2, c3);

@@ -1,7 +1,8 @@
 #version 430
-// SSPR Resolve (the seed's GetReflect): decode each texel's winning source and fetch its colour.
-// The reflection is premultiplied by the source's fade, so that bilinear upsampling in the floor
-// pass does not bleed black from empty texels.
+// SSPR Resolve (the seed's GetReflect): for each texel that shows a source (listed by
+// sspr_shown.comp, with the source) fetch the source's colour. The reflection is premultiplied by
+// the source's fade, so that bilinear upsampling in the floor pass does not bleed black from empty
+// texels.
 //
 // Where to read it (SURFACE_READ, resolve.py). The source covers the texel, but its sample lies
 // where the source's own image lands, up to a texel from the texel's centre (RT scale 1), and
@@ -17,11 +18,12 @@
 // With a temporal history (HISTORY_MOTION) it also writes where each texel's shown point was in
 // the last frame (glsl/sspr_motion.glsl): it knows the texel's source, which the temporal pass
 // would otherwise find again, holes and all.
-layout(local_size_x = GROUP_SIZE, local_size_y = GROUP_SIZE) in;
+layout(local_size_x = LIST_GROUP_SIZE) in;
 #include "screen.glsl"
-#include "sspr_winner.glsl"
+#include "sspr_shown.glsl"
 #include "sspr_fade.glsl"
 
+uniform ivec2 rt_size;
 layout(binding = TEXTURE_SCENE_COLOR) uniform sampler2D scene_color;           // full size, bilinear
 layout(rgba8, binding = IMAGE_OUTPUT) uniform writeonly image2D reflection;   // RT size
 uniform bool samples_jittered;  // this frame samples at sample_offset (screen.glsl), a history's jitter
@@ -141,13 +143,8 @@ bool surface_point(ivec2 texel, ivec2 source, vec4 self, ivec2 full_size, out ve
 #endif
 
 void main() {
-    ivec2 texel = ivec2(gl_GlobalInvocationID.xy);
-    if (any(greaterThanEqual(texel, rt_size))) return;
-
-    uint winner = shown_winner(texel);
-    // Nothing projected here: keeps Clear's transparent black, and its motion off every screen.
-    if (winner == EMPTY_HASH) return;
-    ivec2 source = winner_source(winner);
+    ivec2 texel, source;
+    if (!listed_shown(texel, source)) return;
 #if SURFACE_READ || HISTORY_MOTION
     vec4 point = source_point(scene_depth, source, rt_size, textureSize(scene_depth, 0));  // its sample's
 #endif

@@ -27,7 +27,8 @@ def test_render_writes_images_record_and_dump(tmp_path):
     assert record["params"]["rt_scale"] == 4
     assert record["plane_y"] == 0.0
     assert "llvmpipe" in record["renderer"]["GL_RENDERER"] or record["renderer"]["GL_RENDERER"]
-    assert set(record["timing"]["passes_ms"]) == {"scene", "sspr_clear", "sspr_project", "sspr_resolve", "floor"}
+    assert set(record["timing"]["passes_ms"]) == {"scene", "sspr_clear", "sspr_sources", "sspr_project", "sspr_shown",
+                                                      "sspr_resolve", "floor"}
     camera = Camera(position=(0.5, 2.5, 6.0), target=(0.0, 0.6, 0.0), fov_y=45.0, near=0.1, far=60.0)
     assert np.allclose(record["matrices"]["view"], camera.eye_from_world())
     assert np.allclose(record["matrices"]["proj"], camera.clip_from_eye(96 / 64))
@@ -38,7 +39,9 @@ def test_render_writes_images_record_and_dump(tmp_path):
                 "reflection": ("float32", (16, 24, 4)), "view": ("float32", (4, 4)),
                 "proj": ("float32", (4, 4)), "plane_y": ("float32", ()), "rt_size": ("int32", (2,)),
                 "quads": ("float32", (16, 24, 4, 2)), "quad_covers": ("bool", (16, 24)),
-                "source_height": ("float32", (16, 24))}
+                "source_height": ("float32", (16, 24)), "listed_source": ("bool", (16, 24)),
+                "shown_source": ("int32", (16, 24, 2)), "sources_header": ("uint32", (4,)),
+                "shown_header": ("uint32", (4,))}
     assert {key: (str(dump[key].dtype), dump[key].shape) for key in dump.files} == expected
     assert np.array_equal(dump["source"], decode_sources(dump["hash"]))
     assert np.allclose(dump["proj"] @ dump["view"], camera.clip_from_eye(1.5) @ camera.eye_from_world(), atol=1e-6)

@@ -50,13 +50,20 @@ LITERAL_BINDING = re.compile(r"binding\s*=\s*\d")
 
 
 def test_no_shader_writes_a_binding_number_and_every_binding_name_is_defined():
-    for path in sorted(resources.glsl_dir().glob("*")):
-        if path.suffix not in (".glsl", ".comp", ".vert", ".frag"):
-            continue
+    """A shared include may take its binding from its includer (indirect_list.glsl's
+    LIST_BINDING): every file that defines such a name defines it as one of gl/bindings.py's."""
+    paths = [path for path in sorted(resources.glsl_dir().glob("*"))
+             if path.suffix in (".glsl", ".comp", ".vert", ".frag")]
+    aliases: dict[str, set[str]] = {}
+    for path in paths:
+        for alias, value in re.findall(r"^#define\s+(\w+)\s+(\w+)\s*$", path.read_text(), re.MULTILINE):
+            aliases.setdefault(alias, set()).add(value)
+    for path in paths:
         text = path.read_text()
         assert not LITERAL_BINDING.search(text), f"{path.name} writes a binding number: name it in gl/bindings.py"
         for name in re.findall(r"binding\s*=\s*(\w+)", text):
-            assert name in bindings.glsl_defines(), f"{path.name}: {name} is not in gl/bindings.py"
+            names = aliases.get(name, {name})
+            assert names <= bindings.glsl_defines().keys(), f"{path.name}: {name} is not in gl/bindings.py"
 
 
 def test_binding_points_are_distinct_within_each_kind():

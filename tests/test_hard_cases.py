@@ -13,7 +13,7 @@ from mirror_math import footprint_reach, image_steps, rt_sources, source_images
 
 from sspr_gl.frame import Renderer
 from sspr_gl.params import COLOR_READS, ENCODINGS, SPECS
-from sspr_gl.passes.sspr.resolve import HOLE_MARCH
+from sspr_gl.passes.sspr.shown import HOLE_MARCH
 from sspr_gl.scene import Camera
 from sspr_gl.scene.loader import load_scene_text
 from sspr_gl.tools import hardcases

@@ -21,7 +21,7 @@ def test_include_expands_once_and_defines_follow_version():
     version = (resources.glsl_dir() / "sspr_project.comp").read_text().splitlines()[0]
     assert version.startswith("#version") and lines[0] == version and lines[1] == "#define GROUP_SIZE 8"
     assert files == ["sspr_project.comp", "sspr_hash.glsl", "sspr_projection.glsl", "sspr_mirror.glsl",
-                     "screen.glsl"]
+                     "screen.glsl", "sspr_sources.glsl", "indirect_list.glsl"]
     assert source.count("uint encode_hash(") == 1
     assert "#include" not in source
 
@@ -33,7 +33,7 @@ SSPR_VARIANTS = [Layout((1, 1), encoding, storage, stride).defines()
 @pytest.mark.parametrize("sspr_variant", SSPR_VARIANTS, ids=lambda defines: ",".join(map(str, defines.values())))
 def test_every_shader_file_compiles(ctx, sspr_variant):
     glsl = resources.glsl_dir()
-    variant = {"GROUP_SIZE": 8, **sspr_variant}  # the shaders that do not read them ignore them
+    variant = {"GROUP_SIZE": 8, "LIST_GROUP_SIZE": 64, **sspr_variant}  # the shaders that do not read them ignore them
     for path in sorted(glsl.glob("*.comp")):
         shaders.compute_shader(ctx, path.name, variant).release()
     for fragment in sorted(glsl.glob("*.frag")):

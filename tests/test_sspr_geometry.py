@@ -12,7 +12,7 @@ from sspr_gl.errors import UserError
 from sspr_gl.frame import Renderer
 from sspr_gl.params import ENCODINGS, PROJECTION_BUFFERS
 from sspr_gl.passes.sspr import rt_size
-from sspr_gl.passes.sspr.resolve import HOLE_MARCH
+from sspr_gl.passes.sspr.shown import HOLE_MARCH
 from sspr_gl.passes.sspr.targets import EMPTY_HASH
 from sspr_gl.scene import Camera, load_scene
 from sspr_gl.tools import metrics

@@ -86,7 +86,7 @@ HISTORY_TARGETS = {"targets.history", "targets.blended", "targets.history_sample
 def test_the_history_holds_memory_only_while_it_is_on_at_its_own_size(renderer, upsampling, history_size):
     renderer.render(SIZE, renderer.scene.params)
     names = {row["name"] for row in held_memory(renderer.method("sspr"))}
-    assert names == {"targets.projection", "targets.reflection"}
+    assert names == {"targets.projection", "targets.reflection", "targets.sources", "targets.shown"}
     renderer.render(SIZE, with_history(renderer, rt_scale=4, temporal_upsampling=upsampling))
     rows = {row["name"]: row for row in held_memory(renderer.method("sspr"))}
     assert set(rows) >= HISTORY_TARGETS
@@ -255,9 +255,9 @@ def test_a_jittered_history_reads_one_texel_a_frame_the_centre_among_them(render
     seen = []
     resolve = ResolvePass.run
 
-    def recording(self, frame, targets, params, view, sampling=CENTRES, *rest):
+    def recording(self, frame, targets, params, view, mirror, sampling=CENTRES, *rest):
         seen.append(sampling)
-        resolve(self, frame, targets, params, view, sampling, *rest)
+        resolve(self, frame, targets, params, view, mirror, sampling, *rest)
     monkeypatch.setattr(ResolvePass, "run", recording)
     for _ in range(5):
         renderer.render(SIZE, with_history(renderer, rt_scale=2, temporal_jitter="on"))

@@ -35,6 +35,8 @@ class ImageUnit(IntEnum):
 class StorageBinding(IntEnum):
     PROJECTION = 0     # the SSPR projection buffer, as a storage buffer
     QUADS = 1          # the SSPR sources' mirrored quadrilaterals, for the dump
+    SOURCES = 2        # the SSPR sources that reflect something, listed for Project
+    SHOWN = 3          # the SSPR texels that show a source, with it, listed for Resolve
 
 
 PREFIXES = {TextureUnit: "TEXTURE", ImageUnit: "IMAGE", StorageBinding: "STORAGE"}

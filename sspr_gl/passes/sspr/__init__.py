@@ -1,5 +1,8 @@
-"""Screen Space Planar Reflection: Clear -> Project -> (Pick) -> Resolve, at RT size
-ceil(W/s) x ceil(H/s), then Temporal with a history (temporal.py).
+"""Screen Space Planar Reflection: Clear -> Sources -> Project -> (Pick) -> Shown -> Resolve, at
+RT size ceil(W/s) x ceil(H/s), then Temporal with a history (temporal.py). Sources lists the RT
+texels whose sample reflects something, and Project and Pick run over that list; Shown lists the
+texels that show a source, and Resolve runs over that one (compute.py's lists: the heavy passes
+run only where there is work). Where the camera does not see the mirror, only Clear runs.
 
 Like every reflection method (see passes/__init__.py), it takes the frame's colour and depth and
 gives one texture: premultiplied RGBA in the main camera's screen space. `encoding` picks what
@@ -7,22 +10,23 @@ the projection buffer holds (glsl/sspr_hash.glsl; Pick runs for the exact encodi
 `projection_buffer` where it lives (an image or a storage buffer, glsl/sspr_projection.glsl).
 
 Memory barriers follow from what each pass wrote and how the next one reads it; only shader
-writes need them. Clear is the driver's own clears (clear.py), which GL orders before later
-commands like any non-shader write, so Project needs no barrier after it. Pick reads what
-Project's atomics wrote, and Resolve what Project's or Pick's did, through image or buffer loads,
-so each is preceded by the barrier for that storage: SHADER_IMAGE_ACCESS for the image,
-SHADER_STORAGE for the buffer (where no Project ran, Resolve reads only the clear value). After
-Resolve, the floor pass samples the reflection (TEXTURE_FETCH), and a dump's read-back and the
-next frame's clears must see this frame's shader writes (TEXTURE_UPDATE, BUFFER_UPDATE). The
-temporal pass samples Resolve's image writes, the reflection and the motion (TEXTURE_FETCH, the
-same barrier); the floor pass and the next frame's temporal pass sample its image writes
-(TEXTURE_FETCH again), and before it writes, the texture it writes must be done with as the last
-frame's history (SHADER_IMAGE_ACCESS, which also orders earlier reads before later image stores).
-After it the same bit orders its reads of the motion before the next frame's Resolve stores
-there, where no Project runs between them (the next frame's Clear, a GL command, comes after its
-reads in GL's own order). The
-scene pass draws colour and depth through a framebuffer before Project and Resolve sample them;
-GL orders framebuffer writes before later texture fetches, so that needs no barrier.
+writes need them. Clear, and the emptying of each list, are the driver's own clears and a
+buffer write from the CPU, which GL orders before later commands like any non-shader write, so
+no pass needs a barrier after them. A pass that runs over a list reads it through storage loads
+and its dispatch's group counts as an indirect command: compute.AFTER_LIST (SHADER_STORAGE and
+COMMAND) follows each list's pass. Pick reads what Project's atomics wrote, and Shown what
+Project's or Pick's did, through image or buffer loads, so each is preceded by the barrier for
+that storage: SHADER_IMAGE_ACCESS for the image, SHADER_STORAGE for the buffer. After Resolve,
+the floor pass samples the reflection (TEXTURE_FETCH), and a dump's read-back and the next
+frame's clears and list writes must see this frame's shader writes (TEXTURE_UPDATE,
+BUFFER_UPDATE). The temporal pass samples Resolve's image writes, the reflection and the motion
+(TEXTURE_FETCH, the same barrier); the floor pass and the next frame's temporal pass sample its
+image writes (TEXTURE_FETCH again), and before it writes, the texture it writes must be done
+with as the last frame's history (SHADER_IMAGE_ACCESS, which also orders earlier reads before
+later image stores). After it the same bit orders its reads of the motion before the next
+frame's Resolve stores there. The scene pass draws colour and depth through a framebuffer before
+the passes sample them; GL orders framebuffer writes before later texture fetches, so that needs
+no barrier.
 """
 
 import moderngl
@@ -30,12 +34,15 @@ import numpy as np
 
 from ...params import Params
 from ...view import FrameView
+from ..compute import AFTER_LIST
 from ..targets import FrameTargets, remade
 from .clear import ClearPass
 from .pick import PickPass
 from .project import ProjectPass, mirror_defines, mirror_uniforms
 from .quads import QuadsPass
 from .resolve import ResolvePass
+from .shown import ShownPass
+from .sources import SourcesPass
 from .targets import (
     EMPTY_HASH,
     Layout,
@@ -61,9 +68,11 @@ class SSPR:
     def __init__(self, ctx: moderngl.Context, scene_pass):  # reads colour and depth only, not the scene
         self.ctx = ctx
         self.clear = ClearPass()
+        self.sources = SourcesPass(ctx)
         self.project = ProjectPass(ctx)
         self.pick = PickPass(ctx)
         self.quads = QuadsPass(ctx)  # the dump's only
+        self.shown = ShownPass(ctx)
         self.resolve = ResolvePass(ctx)
         self.temporal = TemporalPass(ctx)
         self.history = History()
@@ -88,12 +97,15 @@ class SSPR:
 
         with timer.measure("sspr_clear"):
             self.clear.run(self.targets)
-        uniforms = None
         self.projected = None
+        previous = self.history.view
         if view.sees_mirror:
             defines = mirror_defines(params)
             uniforms = mirror_uniforms(view, params, layout, sampling)
             self.projected = (frame, defines, uniforms)
+            with timer.measure("sspr_sources"):
+                self.sources.run(frame, self.targets, uniforms)
+            self.ctx.memory_barrier(AFTER_LIST)
             with timer.measure("sspr_project"):
                 self.project.run(frame, self.targets, defines, uniforms)
             if layout.encoding == "exact":
@@ -101,9 +113,11 @@ class SSPR:
                 with timer.measure("sspr_pick"):
                     self.pick.run(frame, self.targets, defines, uniforms)
             self.ctx.memory_barrier(between_passes)
-        previous = self.history.view
-        with timer.measure("sspr_resolve"):
-            self.resolve.run(frame, self.targets, params, view, sampling, uniforms, previous)
+            with timer.measure("sspr_shown"):
+                self.shown.run(self.targets, view)
+            self.ctx.memory_barrier(AFTER_LIST)
+            with timer.measure("sspr_resolve"):
+                self.resolve.run(frame, self.targets, params, view, uniforms, sampling, previous)
         # With a history, the temporal pass's image stores also overwrite the texture the last
         # frame's passes sampled.
         self.ctx.memory_barrier(moderngl.TEXTURE_FETCH_BARRIER_BIT | moderngl.TEXTURE_UPDATE_BARRIER_BIT
@@ -133,7 +147,7 @@ class SSPR:
         quads = {}
         if self.projected is not None:
             frame, defines, uniforms = self.projected
-            quads = self.quads.read(frame, self.targets, defines, uniforms)
+            quads = {**self.targets.read_lists(), **self.quads.read(frame, self.targets, defines, uniforms)}
         if self.targets.layout.encoding == "seed":
             return {"hash": layers[0], "source": decode_sources(layers[0]), **quads}
         heights = layers[0].view(np.float32).copy()

@@ -1,7 +1,8 @@
 """SSPR Project, the seed's DrawProjectBuffer (glsl/sspr_project.comp, glsl/sspr_mirror.glsl).
 
-Reads: the full-size scene depth (around occluding edges, up to silhouette_search texels along
-       them); the view, the plane and the SSPRRender parameters.
+Reads: targets.sources (it runs over the sources listed there: sources.py); the full-size scene
+       depth (around occluding edges, up to silhouette_search texels along them); the view, the
+       plane and the SSPRRender parameters.
 Writes: layer 0 of targets.projection, by atomic min of each source's key into the target texels
         its mirrored quadrilateral covers: the seed's hash, or (exact) its height above the plane.
 """
@@ -13,9 +14,10 @@ from ...gl.context import upload_matrix
 from ...gl.uniforms import set_uniforms
 from ...params import Params
 from ...view import FrameView
-from ..compute import ShaderVariants, dispatch
+from ..compute import ShaderVariants
 from ..targets import FrameTargets
 from .resolve import CENTRES, Sampling
+from .sources import run_over_sources
 from .targets import Layout, SSPRTargets
 
 # A source this close to the plane, in RT texel footprints at its distance, is taken to be on it:
@@ -76,4 +78,4 @@ class ProjectPass:
         targets.bind_projection()
         if layout.walk_reach:
             targets.walk_reach.bind_to_image(ImageUnit.WALK_REACH, read=not self.keeps_walk, write=self.keeps_walk)
-        dispatch(shader, targets.size)
+        run_over_sources(shader, targets)

@@ -27,7 +27,7 @@ class QuadsPass(ProjectPass):
     def read(self, frame: FrameTargets, targets: SSPRTargets, defines: dict, uniforms: dict) -> dict[str, np.ndarray]:
         """The dump's arrays of every source's quadrilateral, with Project's defines and uniforms."""
         ctx, (width, height) = self.shaders.ctx, targets.size
-        buffer = ctx.buffer(reserve=width * height * VALUES_PER_SOURCE * 4)
+        buffer = ctx.buffer(bytes(width * height * VALUES_PER_SOURCE * 4))  # a source not listed writes nothing
         try:
             buffer.bind_to_storage_buffer(StorageBinding.QUADS)
             self.run(frame, targets, defines, uniforms)

@@ -12,6 +12,7 @@ from ...errors import UserError
 from ...gl.bindings import ImageUnit, StorageBinding
 from ...gl.memory import RESOURCES
 from ...params import Params
+from ..compute import list_buffer, read_list
 from ..targets import reflection_texture, scaled_size
 
 EMPTY_HASH = 0xFFFFFFFF
@@ -21,6 +22,8 @@ MOTION_OFF_SCREEN = 2.0
 # The largest RT side each encoding can address (glsl/sspr_hash.glsl): the seed's hash keeps 12
 # bits per source coordinate, the exact encoding's source record 16.
 MAX_RT_SIDE = {"seed": 4096, "exact": 65536}
+SOURCE_ENTRY_UINTS = 1  # a listed source: x | y << 16 (glsl/sspr_sources.glsl)
+SHOWN_ENTRY_UINTS = 2   # a listed texel and the source it shows, each so (glsl/sspr_shown.glsl)
 
 
 @dataclass(frozen=True)
@@ -44,9 +47,13 @@ class Layout:
         """What a shader that reads the projection buffer (glsl/sspr_projection.glsl) is compiled for."""
         return {"ENCODING_EXACT": int(self.encoding == "exact"), "PROJECTION_SSBO": int(self.storage == "ssbo")}
 
+    def sample_defines(self) -> dict[str, int]:
+        """What a shader that reads the sources' samples (glsl/screen.glsl) is compiled for."""
+        return {"SAMPLE_STRIDE": self.sample_stride}
+
     def defines(self) -> dict[str, int]:
-        """What the SSPR passes are compiled for (the size is a uniform)."""
-        return {**self.projection_defines(), "SAMPLE_STRIDE": self.sample_stride}
+        """What a shader that does both is compiled for, Project's (the size is a uniform)."""
+        return {**self.projection_defines(), **self.sample_defines()}
 
     def sampling_uniforms(self, offset: tuple[int, int]) -> dict:
         """The samples' offset (resolve.Sampling) for a shader compiled with defines(): none
@@ -106,6 +113,11 @@ class SSPRTargets:
         else:
             self.projection = ctx.texture_array((width, height, layout.layers), 1, dtype="u4")  # r32ui
         self.reflection = reflection_texture(ctx, layout.size)
+        # The sources that reflect something, listed for Project (glsl/sspr_sources.glsl): room
+        # for every RT texel.
+        self.sources = list_buffer(ctx, width * height, SOURCE_ENTRY_UINTS)
+        # The texels that show a source, and the source, listed for Resolve (glsl/sspr_shown.glsl).
+        self.shown = list_buffer(ctx, width * height, SHOWN_ENTRY_UINTS)
         if layout.walk_reach:
             self.walk_reach = ctx.texture(layout.size, 2, dtype="f2")  # rg16f: glsl/sspr_mirror.glsl
         if layout.history is not None:
@@ -137,6 +149,20 @@ class SSPRTargets:
         """uint32 (layers, h, w), row 0 at the bottom."""
         width, height = self.layout.size
         return np.frombuffer(self.projection.read(), np.uint32).reshape(self.layout.layers, height, width).copy()
+
+    def read_lists(self) -> dict[str, np.ndarray]:
+        """The dump's view of the lists Project and Resolve ran over: each list's header (its
+        indirect dispatch's group counts and its length), which RT texels Project ran over, and the
+        source Resolve read for each texel it ran over (-1 for those it did not)."""
+        width, height = self.layout.size
+        sources_header, sources = read_list(self.sources, SOURCE_ENTRY_UINTS)
+        listed = np.zeros((height, width), bool)
+        listed[sources[:, 0] >> 16, sources[:, 0] & 0xFFFF] = True
+        shown_header, shown = read_list(self.shown, SHOWN_ENTRY_UINTS)
+        shown_source = np.full((height, width, 2), -1, np.int32)
+        shown_source[shown[:, 0] >> 16, shown[:, 0] & 0xFFFF] = np.stack([shown[:, 1] & 0xFFFF, shown[:, 1] >> 16], -1)
+        return {"sources_header": sources_header, "listed_source": listed,
+                "shown_header": shown_header, "shown_source": shown_source}
 
     def keep_rejection(self, wanted: bool) -> None:
         """Make or release the r8 texture of where the history was rejected, which the viewer's

@@ -1,0 +1,43 @@
+"""SSPR Sources: the list of sources Project runs over (glsl/sspr_sources.comp).
+
+Reads: the full-size scene depth at each RT texel's sample; Project's view and parameters.
+Writes: targets.sources: the RT texels whose sample reflects something (glsl/sspr_mirror.glsl's
+        source_image), in the order the shader's atomics ran, behind the group counts of an
+        indirect dispatch over them (glsl/indirect_list.glsl). The list is emptied from the CPU
+        first, a write GL orders before the pass.
+
+Project, Pick and the dump's quadrilaterals run over the list (run_over_sources), after the
+barrier compute.AFTER_LIST.
+"""
+
+import moderngl
+
+from ...gl.bindings import StorageBinding, TextureUnit
+from ...gl.uniforms import set_uniforms
+from ..compute import ShaderVariants, dispatch, reset_list, run_over_list
+from ..targets import FrameTargets
+from .targets import SSPRTargets
+
+# Project's uniforms (project.mirror_uniforms) that only a source's neighbourhood reads: whether
+# it reflects does not depend on them.
+NEIGHBOURHOOD_UNIFORMS = frozenset({"max_depth_step", "silhouette_search"})
+
+
+class SourcesPass:
+    def __init__(self, ctx: moderngl.Context):
+        self.shaders = ShaderVariants(ctx, "sspr_sources.comp")
+
+    def run(self, frame: FrameTargets, targets: SSPRTargets, uniforms: dict):
+        """`uniforms`: Project's (project.mirror_uniforms)."""
+        shader = self.shaders(targets.layout.sample_defines())
+        own = {name: value for name, value in uniforms.items() if name not in NEIGHBOURHOOD_UNIFORMS}
+        set_uniforms(shader, {"rt_size": targets.size, **own})
+        reset_list(targets.sources)
+        frame.depth.use(TextureUnit.SCENE_DEPTH)
+        targets.sources.bind_to_storage_buffer(StorageBinding.SOURCES)
+        dispatch(shader, targets.size)
+
+
+def run_over_sources(shader: moderngl.ComputeShader, targets: SSPRTargets):
+    """One invocation per listed source."""
+    run_over_list(shader, targets.sources, StorageBinding.SOURCES)

@@ -1,0 +1,98 @@
+"""The lists Project and Resolve run over (glsl/indirect_list.glsl): Project runs over exactly the
+sources whose sample stands off the plane, found in numpy from the dumped depth and matrices
+(mirror_math.py), and Resolve over exactly the texels that show a source."""
+
+import math
+
+import numpy as np
+import pytest
+from mirror_math import rt_sources, source_images
+from scipy import ndimage
+from support import BOX_SCENE, WALL
+
+from sspr_gl.frame import Renderer
+from sspr_gl.params import ENCODINGS
+from sspr_gl.passes.compute import LIST_GROUP_SIZE
+from sspr_gl.passes.sspr.project import SELF_REFLECTION_FOOTPRINTS
+from sspr_gl.passes.sspr.shown import HOLE_MARCH
+from sspr_gl.scene import load_scene
+
+MAX_IMAGE_STEP = 12.0  # glsl/sspr_mirror.glsl's: an image farther off the RT covers nothing on it
+# A rug a millimetre thick before the box: geometry in the plane for the SSPR (its top is well under
+# SELF_REFLECTION_FOOTPRINTS footprints high), which must not be listed.
+RUG = """
+    [[objects]]
+    name = "rug"
+    shape = "box"
+    size = [3.0, 0.001, 1.0]
+    position = [0.0, 0.0005, 1.2]
+    color = [0.2, 0.6, 0.2]
+"""
+
+
+def render(ctx, path, size, **changes):
+    scene = load_scene(path)
+    return Renderer(ctx, scene).render(size, scene.params.replace(**changes), dump=True)
+
+
+def assert_header_counts(header, length):
+    assert header.tolist() == [math.ceil(length / LIST_GROUP_SIZE), 1, 1, length]
+
+
+@pytest.mark.parametrize("encoding", ENCODINGS)
+@pytest.mark.parametrize(("size", "rt_scale"), [((160, 120), 1), ((161, 97), 2), ((161, 97), 4)])
+def test_project_runs_over_the_sources_off_the_plane(ctx, write_scene, size, rt_scale, encoding):
+    frame = render(ctx, write_scene(BOX_SCENE.format(extra=WALL + RUG)), size, rt_scale=rt_scale, encoding=encoding)
+    buffers = frame.buffers
+    world = rt_sources(buffers)["world"]
+    images, _ = source_images(buffers, frame.params, frame.view.plane_y, frame.view.camera.forward[1])
+    rt_height = buffers["rt_size"][1]
+    # The sources lower than SELF_REFLECTION_FOOTPRINTS pixel footprints at their distance are on the plane.
+    eye = world - np.asarray(frame.view.camera.position)
+    distance = eye @ np.asarray(frame.view.camera.forward)  # the view depth
+    footprint = 2.0 / (buffers["proj"][1, 1] * rt_height) * distance
+    height = world[..., 1] - frame.view.plane_y
+    off_plane = height > SELF_REFLECTION_FOOTPRINTS * footprint
+    near_screen = np.all((images >= -MAX_IMAGE_STEP) & (images <= buffers["rt_size"] + MAX_IMAGE_STEP), axis=-1)
+    expected = off_plane & near_screen
+    # Where float32 could decide either way: heights at the threshold, images at the range's edge.
+    undecided = (np.abs(height - SELF_REFLECTION_FOOTPRINTS * footprint) < 1e-4 * distance) | np.any(
+        np.abs(np.abs(images - buffers["rt_size"] / 2) - (buffers["rt_size"] / 2 + MAX_IMAGE_STEP)) < 1e-3, axis=-1)
+    geometry = ~np.isnan(world[..., 1])
+    assert expected.sum() > 50 and (geometry & ~off_plane).sum() > 50  # objects, and the rug under them
+    decided = geometry & ~undecided
+    listed = buffers["listed_source"]
+    assert not (listed & ~geometry).any()
+    np.testing.assert_array_equal(listed[decided], expected[decided])
+    assert_header_counts(buffers["sources_header"], int(listed.sum()))  # each source once
+
+
+@pytest.mark.parametrize("encoding", ENCODINGS)
+@pytest.mark.parametrize(("size", "rt_scale"), [((160, 120), 1), ((161, 97), 2)])
+def test_resolve_runs_over_the_texels_that_show_a_source(ctx, write_scene, size, rt_scale, encoding):
+    """With the fades off every texel Resolve writes is fully present, so the texels it ran over
+    are those with alpha; each reads its own winner, or a hole the winner of a texel its march
+    reaches."""
+    frame = render(ctx, write_scene(BOX_SCENE.format(extra=WALL)), size, rt_scale=rt_scale, encoding=encoding)
+    buffers = frame.buffers
+    shown_source = buffers["shown_source"]
+    ran = shown_source[..., 0] >= 0
+    np.testing.assert_array_equal(ran, frame.reflection[..., 3] > 0)
+    won = buffers["source"][..., 0] >= 0
+    assert won.sum() > 50 and (ran & ~won).any()  # the holes Resolve fills are among them
+    np.testing.assert_array_equal(shown_source[won], buffers["source"][won])
+    near = ndimage.binary_dilation(won, np.ones((2 * HOLE_MARCH + 3,) * 2, bool))
+    assert not (ran & ~near).any()
+    winners = {tuple(source) for source in buffers["source"][won]}
+    assert all(tuple(source) in winners for source in shown_source[ran & ~won])
+    assert_header_counts(buffers["shown_header"], int(ran.sum()))
+
+
+def test_nothing_is_listed_where_nothing_stands_above_the_plane(ctx, write_scene):
+    frame = render(ctx, write_scene(BOX_SCENE.format(extra="").replace("position = [0.0, 0.5, 0.0]",
+                                                                        "position = [0.0, -0.5, 0.0]")), (64, 48))
+    buffers = frame.buffers
+    assert not buffers["listed_source"].any() and (buffers["shown_source"] < 0).all()
+    assert_header_counts(buffers["sources_header"], 0)
+    assert_header_counts(buffers["shown_header"], 0)
+    assert not frame.reflection.any()
