@@ -25,6 +25,7 @@ import argparse
 import dataclasses
 import json
 import math
+import re
 import shlex
 import sys
 from pathlib import Path
@@ -54,11 +55,20 @@ class Parser(argparse.ArgumentParser):
         self.exit(EXIT_BAD_INPUT, f"{self.prog}: error: {message}\n")
 
 
+# A whole number as a command line writes one: ASCII digits, perhaps signed (int() also takes
+# other scripts' digits, spaces and underscores). The ranges refuse the signs they do not admit.
+WHOLE_NUMBER = re.compile(r"[+-]?[0-9]+")
+
+
+def whole_number(text: str) -> int | None:
+    return int(text) if WHOLE_NUMBER.fullmatch(text) else None
+
+
 def size_argument(text: str) -> tuple[int, int]:
-    try:
-        width, height = (int(part) for part in text.lower().split("x"))
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"expected WIDTHxHEIGHT, e.g. 1280x720, got {text!r}") from None
+    parts = [whole_number(part) for part in text.lower().split("x")]
+    if len(parts) != 2 or None in parts:
+        raise argparse.ArgumentTypeError(f"expected WIDTHxHEIGHT, e.g. 1280x720, got {text!r}")
+    width, height = parts
     if not (1 <= width <= 16384 and 1 <= height <= 16384):
         raise argparse.ArgumentTypeError(f"width and height must be 1 .. 16384, got {text!r}")
     return width, height
@@ -79,21 +89,15 @@ MOST_COUNT = 1_000_000
 
 
 def positive_int_argument(text: str) -> int:
-    try:
-        value = int(text)
-    except ValueError:
-        value = 0
+    value = whole_number(text) or 0
     if not 1 <= value <= MOST_COUNT:
         raise argparse.ArgumentTypeError(f"expected a whole number from 1 to {MOST_COUNT:,}, got {text!r}")
     return value
 
 
 def seed_argument(text: str) -> int:
-    try:
-        value = int(text)
-    except ValueError:
-        value = -1
-    if not 0 <= value < 2**32:
+    value = whole_number(text)
+    if value is None or not 0 <= value < 2**32:
         raise argparse.ArgumentTypeError(f"expected a whole number in 0 .. {2**32 - 1}, got {text!r}")
     return value
 

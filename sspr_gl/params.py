@@ -288,8 +288,10 @@ def texture_path(value: str, where: str) -> Path:
             raise UserError(f"{where}: no shipped texture named {value!r} (shipped: {shipped})")
     else:
         path = Path(value)
-        if not path.is_file():
+        if not path.exists():
             raise UserError(f"{where}: file not found: {path}")
+        if not path.is_file():
+            raise UserError(f"{where}: {path} is not a regular file")
     textures.check_image(path, where)
     return path
 

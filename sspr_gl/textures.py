@@ -34,8 +34,9 @@ def _opened(path: Path, where: str) -> Image.Image:
 
 
 def check_image(path: Path, where: str) -> None:
-    """Refuse what read_rgba would refuse, reading only the file's header."""
-    _opened(path, where).close()
+    """Refuse what read_rgba would refuse (the image is at most MAX_SIDE a side, so decoding it to
+    find a truncated or corrupt file costs little), naming `where` as the user set it."""
+    read_rgba(path, where)
 
 
 def read_rgba(path: Path, where: str) -> np.ndarray:

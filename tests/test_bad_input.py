@@ -8,7 +8,9 @@ import signal
 import struct
 import zlib
 
+import numpy as np
 import pytest
+from PIL import Image
 from support import run_in_process, run_sspr
 
 from sspr_gl.scene import primitives
@@ -75,11 +77,15 @@ def test_an_image_that_claims_to_be_huge_is_refused_by_its_header(tmp_path, wher
     assert not (tmp_path / "out").exists()
 
 
-def test_an_image_past_the_side_limit_and_a_broken_one_are_refused(tmp_path):
+def test_an_image_past_the_side_limit_a_broken_or_truncated_one_and_a_device_are_refused(tmp_path):
     large = bomb_png(tmp_path / "large.png", 5000, 16)  # under Pillow's bomb limit, over ours
     broken = tmp_path / "broken.png"
     broken.write_bytes(b"\x89PNG\r\n\x1a\nnot a png")
-    for image, fragment in ((large, "5000x16"), (broken, "cannot read")):
+    truncated = tmp_path / "truncated.png"  # a whole header, half its pixels
+    Image.fromarray(np.random.default_rng(0).integers(0, 255, (64, 64, 3), np.uint8)).save(truncated)
+    truncated.write_bytes(truncated.read_bytes()[: truncated.stat().st_size // 2])
+    for image, fragment in ((large, "5000x16"), (broken, "cannot read"), (truncated, "cannot read"),
+                            ("/dev/null", "is not a regular file")):
         code, stderr = run_in_process(["render", "--set", f"noise_texture={image}", "--out", str(tmp_path / "out"),
                                        "--size", "32x24"])
         refused(code, stderr, "--set noise_texture", fragment)
@@ -93,6 +99,10 @@ FLAGS = {
     "negative size": (["render", "--size", "-5x10"], "argument --size: width and height must be"),
     "zero budget": (["tune", "--budget-ms", "0"], "argument --budget-ms"),
     "trials past any session": (["tune", "--trials", "99999999999"], "argument --trials: expected a whole number"),
+    "digits of another script": (["render", "--size", "\uff13\uff12x24"], "argument --size: expected WIDTHxHEIGHT"),
+    "a count with an underscore": (["tune", "--trials", "1_0"], "argument --trials: expected a whole number"),
+    "a seed with spaces": (["tune", "--seed", " 7 ", "--trials", "1"], "argument --seed"),
+    "an empty scene name": (["render", ""], "the scene name is empty"),
 }
 
 

@@ -40,7 +40,11 @@ DEFAULT_SCENE = "default"
 
 def resolve_scene_path(name_or_path: str | None) -> Path:
     """A shipped scene's name ('default', 'hall', ...) or a path to a .toml file."""
-    name_or_path = name_or_path or DEFAULT_SCENE
+    if name_or_path is None:
+        name_or_path = DEFAULT_SCENE
+    if not name_or_path.strip():
+        raise UserError(f"the scene name is empty: give a path to a .toml file or one of the shipped scenes: "
+                        f"{', '.join(resources.shipped_scene_names())}")
     path = Path(name_or_path)
     if path.suffix == ".toml" or len(path.parts) > 1:
         if not path.is_file():
