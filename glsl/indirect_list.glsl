@@ -3,28 +3,34 @@
 // runs only as many invocations as there are entries. Where work is sparse (the texels that
 // reflect something, those that show a reflection), a pass over every texel keeps whole groups of
 // lanes busy that do nothing, and a CPU's vector lanes run every branch any lane of them reaches
-// (docs/design.md, "Only where there is work"). The includer defines LIST_BINDING (its storage
-// binding) and LIST_ENTRY_UINTS.
+// (docs/design.md, "Only where there is work"). A list may have parts, kinds of entry that the
+// pass over it runs one dispatch each, so that lanes side by side do alike work: part 0 fills the
+// entries from the front, part 1 from the back, each part with its own header. The includer
+// defines LIST_BINDING (its storage binding), LIST_ENTRY_UINTS and LIST_PARTS.
 layout(std430, binding = LIST_BINDING) buffer List {
-    uint groups_x;  // the indirect dispatch's (x, y, z): ceil(count / LIST_GROUP_SIZE), 1, 1
-    uint groups_y;
-    uint groups_z;
-    uint count;
+    // Each part's indirect dispatch (x, y, z: ceil(count / LIST_GROUP_SIZE), 1, 1), then its count.
+    uint headers[4 * LIST_PARTS];
     uint listed[];  // LIST_ENTRY_UINTS an entry
 };
+uniform int list_part;  // the part a dispatch over the list runs over
 
-// Where a new entry goes: listed[index * LIST_ENTRY_UINTS] on. The order of the entries is the
-// order the atomics ran in.
-uint list_append() {
-    uint index = atomicAdd(count, 1u);
-    // One more group for each LIST_GROUP_SIZE entries: the first of them counts it.
-    if (index % uint(LIST_GROUP_SIZE) == 0u) atomicAdd(groups_x, 1u);
-    return index * uint(LIST_ENTRY_UINTS);
+// Where the entry `index` of `part` starts.
+uint entry_start(int part, uint index) {
+    uint capacity = uint(listed.length()) / uint(LIST_ENTRY_UINTS);
+    return (part == 0 ? index : capacity - 1u - index) * uint(LIST_ENTRY_UINTS);
 }
 
-// The entry this invocation of the dispatch over the list takes; false past the end of the list
-// (the last group's spare invocations).
+// Where a new entry of `part` goes. The order of the entries is the order the atomics ran in.
+uint list_append(int part) {
+    uint index = atomicAdd(headers[4 * part + 3], 1u);
+    // One more group for each LIST_GROUP_SIZE entries: the first of them counts it.
+    if (index % uint(LIST_GROUP_SIZE) == 0u) atomicAdd(headers[4 * part], 1u);
+    return entry_start(part, index);
+}
+
+// Where the entry this invocation of the dispatch over `list_part` takes starts; false past the
+// end of the part (the last group's spare invocations).
 bool list_entry(out uint first) {
-    first = gl_GlobalInvocationID.x * uint(LIST_ENTRY_UINTS);
-    return gl_GlobalInvocationID.x < count;
+    first = entry_start(list_part, gl_GlobalInvocationID.x);
+    return gl_GlobalInvocationID.x < headers[4 * list_part + 3];
 }

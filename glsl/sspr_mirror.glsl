@@ -333,12 +333,22 @@ bool source_image(ivec2 source, ivec2 rt_size, ivec2 full_size, out vec4 ndc_poi
     return all(greaterThanEqual(centre, vec2(-MAX_IMAGE_STEP))) && all(lessThanEqual(centre, vec2(rt_size) + MAX_IMAGE_STEP));
 }
 
+// DEFER_EDGES: compiled with it, mirror_footprint places only the corners a surface runs through,
+// and a source with any other corner (at an edge: most sources have none) reports `at_edge` and
+// covers nothing here; Project and Pick then run the code without it over those sources alone
+// (sspr_sources.glsl's EDGE_SOURCES), so that the edge's code and its silhouette walk run in
+// vectors of lanes that all need them.
+#ifndef DEFER_EDGES
+#define DEFER_EDGES 0
+#endif
+
 // False where the source reflects nothing: background, at or under the plane, an image behind the
-// camera, turned away from the mirror, or off the screen. Else its height and the corners of the
-// quadrilateral it covers, in target texels, in the order (-,-), (+,-), (+,+), (-,+) of source x
-// and y.
+// camera, turned away from the mirror, or off the screen (or, with DEFER_EDGES, where it is at an
+// edge: `at_edge`). Else its height and the corners of the quadrilateral it covers, in target
+// texels, in the order (-,-), (+,-), (+,+), (-,+) of source x and y.
 bool mirror_footprint(ivec2 source, ivec2 rt_size, out float height, out vec2 c0, out vec2 c1, out vec2 c2,
-                      out vec2 c3) {
+                      out vec2 c3, out bool at_edge) {
+    at_edge = false;
     if (any(greaterThanEqual(source, rt_size))) return false;
     ivec2 full_size = textureSize(scene_depth, 0);
     ivec2 low = sampled_texel(source - 1, rt_size, full_size);
@@ -409,6 +419,10 @@ bool mirror_footprint(ivec2 source, ivec2 rt_size, out float height, out vec2 c0
     bool shared2 = cell_corner(n11, n21, n12, n22, x11, x12, y11, y21, 0, vec2(at_high.x, at_high.y), c2);
     bool shared3 = cell_corner(n01, n11, n02, n12, x01, x02, y01, y11, 1, vec2(at_low.x, at_high.y), c3);
     if (!(shared0 && shared1 && shared2 && shared3)) {
+#if DEFER_EDGES
+        at_edge = true;
+        return false;
+#else
         // Some corner the surface does not run through (most sources have none): there the corner
         // is half a step along each axis from the source's image.
         vec2 px, mx, py, my;
@@ -478,6 +492,7 @@ bool mirror_footprint(ivec2 source, ivec2 rt_size, out float height, out vec2 c0
         if (!shared1) c1 = centre + right.x * step_x - down.y * step_y;
         if (!shared2) c2 = centre + right.y * step_x + up.y * step_y;
         if (!shared3) c3 = centre - left.y * step_x + up.x * step_y;
+#endif
     }
     if (!keep_facing_part(c0, c1, c2, c3)) return false;
     vec2 lowest = min(min(c0, c1), min(c2, c3)), highest = max(max(c0, c1), max(c2, c3));

@@ -13,7 +13,8 @@ void main() {
     ivec2 source;
     float height;
     vec2 c0, c1, c2, c3;
-    if (!listed_source(source) || !mirror_footprint(source, rt_size, height, c0, c1, c2, c3)) return;
+    bool at_edge;  // Project listed it: the dispatch over the edge sources picks it
+    if (!listed_source(source) || !mirror_footprint(source, rt_size, height, c0, c1, c2, c3, at_edge)) return;
 
     uint key = floatBitsToUint(height);
     ivec2 first, last;

@@ -15,7 +15,12 @@ void main() {
     ivec2 source;
     float height;
     vec2 c0, c1, c2, c3;
-    if (!listed_source(source) || !mirror_footprint(source, rt_size, height, c0, c1, c2, c3)) return;
+    bool at_edge;
+    if (!listed_source(source)) return;
+    if (!mirror_footprint(source, rt_size, height, c0, c1, c2, c3, at_edge)) {
+        if (at_edge) list_source(source, EDGE_SOURCES);  // the dispatch over the edge sources places it
+        return;
+    }
 
 #if ENCODING_EXACT
     uint key = floatBitsToUint(height);

@@ -17,7 +17,8 @@ void main() {
     if (!listed_source(source)) return;
     float height;
     vec2 c0, c1, c2, c3;
-    bool covers_some = mirror_footprint(source, rt_size, height, c0, c1, c2, c3);
+    bool at_edge;  // never: it is compiled without DEFER_EDGES
+    bool covers_some = mirror_footprint(source, rt_size, height, c0, c1, c2, c3, at_edge);
     float[10] values = covers_some ? float[10](1.0, height, c0.x, c0.y, c1.x, c1.y, c2.x, c2.y, c3.x, c3.y)
                                    : float[10](0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0);
     int first = (source.y * rt_size.x + source.x) * 10;

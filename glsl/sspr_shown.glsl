@@ -3,10 +3,11 @@
 // Clear's values.
 #define LIST_BINDING STORAGE_SHOWN
 #define LIST_ENTRY_UINTS 2
+#define LIST_PARTS 1
 #include "indirect_list.glsl"
 
 void list_shown(ivec2 texel, ivec2 source) {
-    uint first = list_append();
+    uint first = list_append(0);
     listed[first] = uint(texel.x) | (uint(texel.y) << 16);
     listed[first + 1u] = uint(source.x) | (uint(source.y) << 16);
 }

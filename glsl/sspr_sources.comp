@@ -15,5 +15,7 @@ void main() {
     vec4 ndc_point;
     float height;
     vec2 centre;
-    if (source_image(source, rt_size, textureSize(scene_depth, 0), ndc_point, height, centre)) list_source(source);
+    if (source_image(source, rt_size, textureSize(scene_depth, 0), ndc_point, height, centre)) {
+        list_source(source, EVERY_SOURCE);
+    }
 }

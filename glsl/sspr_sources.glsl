@@ -1,12 +1,19 @@
-// The list of sources Project, Pick and the dump's quadrilaterals run over (sspr_sources.comp makes
-// it): the RT texels whose sample reflects something (sspr_mirror.glsl's source_image), each as
-// x | y << 16.
+// The list of sources Project, Pick and the dump's quadrilaterals run over, each as x | y << 16.
+// Part 0 (EVERY_SOURCE): the RT texels whose sample reflects something (sspr_mirror.glsl's
+// source_image; sspr_sources.comp makes it). Part 1 (EDGE_SOURCES): those of them with a corner the
+// surface does not run through (a silhouette, a crease, a fold, the RT's border), which Project's
+// first dispatch over part 0 leaves to a second (sspr_project.comp): there corners are extrapolated
+// and silhouettes walked, which lanes inside a surface would otherwise wait for. Every source can
+// be in both parts, so the list has room for twice the RT's texels.
 #define LIST_BINDING STORAGE_SOURCES
 #define LIST_ENTRY_UINTS 1
+#define LIST_PARTS 2
 #include "indirect_list.glsl"
+const int EVERY_SOURCE = 0;
+const int EDGE_SOURCES = 1;
 
-void list_source(ivec2 source) {
-    listed[list_append()] = uint(source.x) | (uint(source.y) << 16);
+void list_source(ivec2 source, int part) {
+    listed[list_append(part)] = uint(source.x) | (uint(source.y) << 16);
 }
 
 bool listed_source(out ivec2 source) {

@@ -58,8 +58,9 @@ def test_quick_bench_writes_report_results_and_plots(tmp_path):
         # and Resolve's motion for them: two floats.
         history = [texels * 8] * 2 + [texels * 2] * 2 + [texels * 8] if row["settings"].get("temporal_history") else []
         walk_reach = [texels * 4] if layers == 2 else []  # the exact encoding's, for Pick: two half floats
-        # The lists Project and Resolve run over: a 16-byte header, then one uint a source, two a texel.
-        lists = [16 + texels * 4, 16 + texels * 8]
+        # The lists Project and Resolve run over: a 16-byte header a part, then one uint a source
+        # (twice: one at an edge is listed again), two a texel.
+        lists = [32 + texels * 8, 16 + texels * 8]
         assert ([m["bytes"] for m in row["memory"]["method"]]
                 == [texels * 4 * layers, texels * 4, *lists, *walk_reach, *history])
         assert sum(m["bytes"] for m in row["memory"]["frame"]) == 48 * 32 * 8

@@ -40,7 +40,8 @@ def test_render_writes_images_record_and_dump(tmp_path):
                 "proj": ("float32", (4, 4)), "plane_y": ("float32", ()), "rt_size": ("int32", (2,)),
                 "quads": ("float32", (16, 24, 4, 2)), "quad_covers": ("bool", (16, 24)),
                 "source_height": ("float32", (16, 24)), "listed_source": ("bool", (16, 24)),
-                "shown_source": ("int32", (16, 24, 2)), "sources_header": ("uint32", (4,)),
+                "shown_source": ("int32", (16, 24, 2)), "sources_header": ("uint32", (2, 4)),
+                "edge_source": ("bool", (16, 24)),
                 "shown_header": ("uint32", (4,))}
     assert {key: (str(dump[key].dtype), dump[key].shape) for key in dump.files} == expected
     assert np.array_equal(dump["source"], decode_sources(dump["hash"]))

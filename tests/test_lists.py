@@ -1,6 +1,7 @@
 """The lists Project and Resolve run over (glsl/indirect_list.glsl): Project runs over exactly the
 sources whose sample stands off the plane, found in numpy from the dumped depth and matrices
-(mirror_math.py), and Resolve over exactly the texels that show a source."""
+(mirror_math.py), those at an edge once more, and Resolve over exactly the texels that show a
+source."""
 
 import math
 
@@ -64,7 +65,17 @@ def test_project_runs_over_the_sources_off_the_plane(ctx, write_scene, size, rt_
     listed = buffers["listed_source"]
     assert not (listed & ~geometry).any()
     np.testing.assert_array_equal(listed[decided], expected[decided])
-    assert_header_counts(buffers["sources_header"], int(listed.sum()))  # each source once
+    every, edges = buffers["sources_header"]
+    assert_header_counts(every, int(listed.sum()))  # each source once
+    # Project's first dispatch lists again the sources at an edge, among them every one beside the
+    # background or the RT's border (a cell with a corner there is not one surface).
+    edge = buffers["edge_source"]
+    assert_header_counts(edges, int(edge.sum()))
+    assert not (edge & ~listed).any()
+    beside_nothing = ~ndimage.binary_erosion(geometry, np.array([[0, 1, 0], [1, 1, 1], [0, 1, 0]], bool),
+                                             border_value=0)
+    assert (listed & beside_nothing).sum() > 10 and not (listed & beside_nothing & ~edge).any()
+    assert (listed & ~edge).sum() > edge.sum()  # most sources are inside a surface
 
 
 @pytest.mark.parametrize("encoding", ENCODINGS)
@@ -92,7 +103,9 @@ def test_nothing_is_listed_where_nothing_stands_above_the_plane(ctx, write_scene
     frame = render(ctx, write_scene(BOX_SCENE.format(extra="").replace("position = [0.0, 0.5, 0.0]",
                                                                         "position = [0.0, -0.5, 0.0]")), (64, 48))
     buffers = frame.buffers
-    assert not buffers["listed_source"].any() and (buffers["shown_source"] < 0).all()
-    assert_header_counts(buffers["sources_header"], 0)
+    assert not buffers["listed_source"].any() and not buffers["edge_source"].any()
+    assert (buffers["shown_source"] < 0).all()
+    for part in buffers["sources_header"]:
+        assert_header_counts(part, 0)
     assert_header_counts(buffers["shown_header"], 0)
     assert not frame.reflection.any()

@@ -51,8 +51,9 @@ def _bytes(rows):
 ])
 def test_sspr_memory_is_its_projection_layers_and_reflection_at_rt_size(renderers, settings, projection_bytes,
                                                                         walk_reach):
-    """And the lists Project and Resolve run over (a 16-byte header, then room for every RT texel:
-    one uint a source, two a texel and its source), and, where Pick would walk the silhouettes
+    """And the lists Project and Resolve run over (a 16-byte header a part, then room for every RT
+    texel: one uint a source, twice, as one at an edge is listed again; two a texel and its
+    source), and, where Pick would walk the silhouettes
     again, the walk's reach Project keeps for it (two half floats per RT texel)."""
     renderer = renderers("default")
     params = renderer.scene.params.replace(method="sspr", **settings)
@@ -60,7 +61,7 @@ def test_sspr_memory_is_its_projection_layers_and_reflection_at_rt_size(renderer
     memory = memory_of(renderer, "sspr")
     rt_texels = math.ceil(SIZE[0] / settings["rt_scale"]) * math.ceil(SIZE[1] / settings["rt_scale"])
     assert _bytes(memory["method"]) == {"targets.projection": projection_bytes, "targets.reflection": rt_texels * 4,
-                                        "targets.sources": 16 + rt_texels * 4, "targets.shown": 16 + rt_texels * 8,
+                                        "targets.sources": 32 + rt_texels * 8, "targets.shown": 16 + rt_texels * 8,
                                         **({"targets.walk_reach": rt_texels * 4} if walk_reach else {})}
     assert _bytes(memory["frame"]) == {"color": 50 * 31 * 4, "depth": 50 * 31 * 4}  # RGBA8, 32-bit float
 

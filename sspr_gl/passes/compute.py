@@ -3,11 +3,13 @@ LIST_GROUP_SIZE, so they are written only here), the dispatch over a 2D size or 
 pass made for the next (glsl/indirect_list.glsl), and shaders compiled per variant."""
 
 import math
+from dataclasses import dataclass
 
 import moderngl
 import numpy as np
 
 from ..gl import shaders
+from ..gl.uniforms import set_uniforms
 
 GROUP_SIZE = 8  # a 2D pass's groups are GROUP_SIZE x GROUP_SIZE texels
 LIST_GROUP_SIZE = GROUP_SIZE * GROUP_SIZE  # a pass over a list (glsl/sspr_sources.glsl) runs as many in a group
@@ -39,34 +41,55 @@ def dispatch(shader: moderngl.ComputeShader, size: tuple[int, int]):
     shader.run(math.ceil(size[0] / GROUP_SIZE), math.ceil(size[1] / GROUP_SIZE))
 
 
-# What a list (glsl/indirect_list.glsl) holds before its entries: the group counts x, y, z of the
-# indirect dispatch over it, and its length; as reset_list starts them, empty.
-LIST_HEADER = np.array([0, 1, 1, 0], np.uint32)
 # The barrier between the pass that appends to a list and the dispatch over it: the shaders read
 # the list's storage, the dispatch its group counts.
 AFTER_LIST = moderngl.SHADER_STORAGE_BARRIER_BIT | moderngl.COMMAND_BARRIER_BIT
+# A part's header (glsl/indirect_list.glsl) as reset() starts it, empty: the group counts x, y, z
+# of the indirect dispatch over it, and its length.
+EMPTY_PART = (0, 1, 1, 0)
 
 
-def list_buffer(ctx: moderngl.Context, capacity: int, entry_uints: int) -> moderngl.Buffer:
-    """Room for `capacity` entries of `entry_uints` uints each, behind the header."""
-    return ctx.buffer(reserve=LIST_HEADER.nbytes + capacity * entry_uints * 4)
+@dataclass(frozen=True)
+class ListShape:
+    """A list one pass appends to and the next dispatches over (glsl/indirect_list.glsl: its
+    LIST_BINDING, LIST_ENTRY_UINTS and LIST_PARTS). The buffer itself is the owner's, so that the
+    memory report sees it."""
+    binding: int
+    entry_uints: int
+    parts: int = 1
 
+    @property
+    def header_bytes(self) -> int:
+        return self.parts * len(EMPTY_PART) * 4
 
-def reset_list(buffer: moderngl.Buffer) -> None:
-    """Empty the list: a write from the CPU, which GL orders before the passes that follow."""
-    buffer.write(LIST_HEADER.tobytes())
+    def make(self, ctx: moderngl.Context, capacity: int) -> moderngl.Buffer:
+        """Room for `capacity` entries, all parts together."""
+        return ctx.buffer(reserve=self.header_bytes + capacity * self.entry_uints * 4)
 
+    def reset(self, buffer: moderngl.Buffer) -> None:
+        """Empty every part: a write from the CPU, which GL orders before the passes that follow."""
+        buffer.write(np.array(EMPTY_PART * self.parts, np.uint32).tobytes())
 
-def read_list(buffer: moderngl.Buffer, entry_uints: int) -> tuple[np.ndarray, np.ndarray]:
-    """The header (groups x, y, z, length) and the entries (length, entry_uints), for the dump."""
-    header = np.frombuffer(buffer.read(LIST_HEADER.nbytes), np.uint32).copy()
-    length = int(header[3])
-    entries = buffer.read(length * entry_uints * 4, offset=LIST_HEADER.nbytes) if length else b""  # GL maps no 0 bytes
-    return header, np.frombuffer(entries, np.uint32).reshape(-1, entry_uints).copy()
+    def bind(self, buffer: moderngl.Buffer) -> None:
+        buffer.bind_to_storage_buffer(self.binding)
 
+    def run_over(self, shader: moderngl.ComputeShader, buffer: moderngl.Buffer, part: int = 0) -> None:
+        """One invocation per entry of `part`, LIST_GROUP_SIZE to a group (and a last group's spare
+        ones, which the shader skips: list_entry())."""
+        self.bind(buffer)
+        set_uniforms(shader, {"list_part": part})
+        shader.run_indirect(buffer, offset=part * len(EMPTY_PART) * 4)
 
-def run_over_list(shader: moderngl.ComputeShader, buffer: moderngl.Buffer, binding: int) -> None:
-    """One invocation per entry, LIST_GROUP_SIZE to a group (and a last group's spare ones, which
-    the shader skips: list_entry())."""
-    buffer.bind_to_storage_buffer(binding)
-    shader.run_indirect(buffer)
+    def read(self, buffer: moderngl.Buffer) -> list[tuple[np.ndarray, np.ndarray]]:
+        """Each part's header (groups x, y, z, length) and entries (length, entry_uints), for the
+        dump."""
+        headers = np.frombuffer(buffer.read(self.header_bytes), np.uint32).reshape(self.parts, -1).copy()
+        entry_bytes = self.entry_uints * 4
+        capacity = (buffer.size - self.header_bytes) // entry_bytes
+        parts = []
+        for part, header in enumerate(headers):
+            length = int(header[3])
+            first = 0 if part == 0 else capacity - length  # part 1 fills from the back
+            data = buffer.read(length * entry_bytes, offset=self.header_bytes + first * entry_bytes) if length else b""
+            parts.append((header, np.frombuffer(data, np.uint32).reshape(-1, self.entry_uints).copy()))
+        return parts

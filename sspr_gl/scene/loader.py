@@ -42,7 +42,7 @@ def resolve_scene_path(name_or_path: str | None) -> Path:
     """A shipped scene's name ('default', 'hall', ...) or a path to a .toml file."""
     if name_or_path is None:
         name_or_path = DEFAULT_SCENE
-    if not name_or_path.strip():
+    if not str(name_or_path).strip():
         raise UserError(f"the scene name is empty: give a path to a .toml file or one of the shipped scenes: "
                         f"{', '.join(resources.shipped_scene_names())}")
     path = Path(name_or_path)

@@ -14,11 +14,11 @@ from ...gl.context import upload_matrix
 from ...gl.uniforms import set_uniforms
 from ...params import Params
 from ...view import FrameView
-from ..compute import ShaderVariants
+from ..compute import AFTER_LIST, ShaderVariants
 from ..targets import FrameTargets
 from .resolve import CENTRES, Sampling
 from .sources import run_over_sources
-from .targets import Layout, SSPRTargets
+from .targets import EDGE_SOURCES, EVERY_SOURCE, Layout, SSPRTargets
 
 # A source this close to the plane, in RT texel footprints at its distance, is taken to be on it:
 # its mirror image lies within a tenth of a texel of itself, so it could only reflect onto itself
@@ -63,19 +63,29 @@ def mirror_uniforms(view: FrameView, params: Params, layout: Layout, sampling: S
 class ProjectPass:
     shader_file = "sspr_project.comp"
     keeps_walk = True  # where the layout keeps the silhouette walk's reach: it writes it (Pick reads it)
+    # Its dispatches, in order: over every source, the edges deferred (the first lists them, as
+    # EDGE_SOURCES), then over the edge sources with the code for edges (glsl/sspr_mirror.glsl's
+    # DEFER_EDGES).
+    dispatches = ((EVERY_SOURCE, True), (EDGE_SOURCES, False))
 
     def __init__(self, ctx: moderngl.Context):
+        self.ctx = ctx
         self.shaders = ShaderVariants(ctx, self.shader_file)
 
     def run(self, frame: FrameTargets, targets: SSPRTargets, defines: dict, uniforms: dict):
         layout = targets.layout
         walk_reach = (1 if self.keeps_walk else 2) if layout.walk_reach else 0
-        shader = self.shaders({**layout.defines(), **defines, "WALK_REACH": walk_reach})
-        # Reading the kept reach, the shader walks nowhere: it has no search length.
-        set_uniforms(shader, {"rt_size": targets.size, **uniforms},
-                     optional=frozenset({"silhouette_search"}) if walk_reach == 2 else frozenset())
         frame.depth.use(TextureUnit.SCENE_DEPTH)
         targets.bind_projection()
         if layout.walk_reach:
             targets.walk_reach.bind_to_image(ImageUnit.WALK_REACH, read=not self.keeps_walk, write=self.keeps_walk)
-        run_over_sources(shader, targets)
+        for part, defer_edges in self.dispatches:
+            shader = self.shaders({**layout.defines(), **defines, "WALK_REACH": walk_reach,
+                                   "DEFER_EDGES": int(defer_edges)})
+            # Deferring the edges, or reading the kept reach, the shader walks nowhere: it has no
+            # search length.
+            set_uniforms(shader, {"rt_size": targets.size, **uniforms},
+                         optional=frozenset({"silhouette_search"}) if walk_reach == 2 or defer_edges else frozenset())
+            if part == EDGE_SOURCES:
+                self.ctx.memory_barrier(AFTER_LIST)  # the first dispatch listed them
+            run_over_sources(shader, targets, part)

@@ -12,11 +12,10 @@ Resolve runs over the list (run_over_shown), after the barrier compute.AFTER_LIS
 
 import moderngl
 
-from ...gl.bindings import StorageBinding
 from ...gl.uniforms import set_uniforms
 from ...view import FrameView
-from ..compute import ShaderVariants, dispatch, reset_list, run_over_list
-from .targets import SSPRTargets
+from ..compute import ShaderVariants, dispatch
+from .targets import SHOWN_LIST, SSPRTargets
 
 # How many texels a hole looks for a filled one (glsl/sspr_winner.glsl). Two hold the sliver an RT
 # coarser than the screen leaves between an object and its reflection; the gap to the ceiling and
@@ -36,12 +35,12 @@ class ShownPass:
     def run(self, targets: SSPRTargets, view: FrameView):
         shader = self.shaders(targets.layout.projection_defines())
         set_uniforms(shader, {"rt_size": targets.size, **winner_uniforms(view)})
-        reset_list(targets.shown)
+        SHOWN_LIST.reset(targets.shown)
         targets.bind_projection()
-        targets.shown.bind_to_storage_buffer(StorageBinding.SHOWN)
+        SHOWN_LIST.bind(targets.shown)
         dispatch(shader, targets.size)
 
 
 def run_over_shown(shader: moderngl.ComputeShader, targets: SSPRTargets):
     """One invocation per listed texel."""
-    run_over_list(shader, targets.shown, StorageBinding.SHOWN)
+    SHOWN_LIST.run_over(shader, targets.shown)

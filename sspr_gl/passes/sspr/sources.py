@@ -2,9 +2,10 @@
 
 Reads: the full-size scene depth at each RT texel's sample; Project's view and parameters.
 Writes: targets.sources: the RT texels whose sample reflects something (glsl/sspr_mirror.glsl's
-        source_image), in the order the shader's atomics ran, behind the group counts of an
-        indirect dispatch over them (glsl/indirect_list.glsl). The list is emptied from the CPU
-        first, a write GL orders before the pass.
+        source_image), as its part EVERY_SOURCE, in the order the shader's atomics ran, behind
+        the group counts of an indirect dispatch over it (glsl/indirect_list.glsl; Project's
+        first dispatch lists the part EDGE_SOURCES). The list is emptied from the CPU first, a
+        write GL orders before the pass.
 
 Project, Pick and the dump's quadrilaterals run over the list (run_over_sources), after the
 barrier compute.AFTER_LIST.
@@ -12,11 +13,11 @@ barrier compute.AFTER_LIST.
 
 import moderngl
 
-from ...gl.bindings import StorageBinding, TextureUnit
+from ...gl.bindings import TextureUnit
 from ...gl.uniforms import set_uniforms
-from ..compute import ShaderVariants, dispatch, reset_list, run_over_list
+from ..compute import ShaderVariants, dispatch
 from ..targets import FrameTargets
-from .targets import SSPRTargets
+from .targets import SOURCES_LIST, SSPRTargets
 
 # Project's uniforms (project.mirror_uniforms) that only a source's neighbourhood reads: whether
 # it reflects does not depend on them.
@@ -32,12 +33,12 @@ class SourcesPass:
         shader = self.shaders(targets.layout.sample_defines())
         own = {name: value for name, value in uniforms.items() if name not in NEIGHBOURHOOD_UNIFORMS}
         set_uniforms(shader, {"rt_size": targets.size, **own})
-        reset_list(targets.sources)
+        SOURCES_LIST.reset(targets.sources)
         frame.depth.use(TextureUnit.SCENE_DEPTH)
-        targets.sources.bind_to_storage_buffer(StorageBinding.SOURCES)
+        SOURCES_LIST.bind(targets.sources)
         dispatch(shader, targets.size)
 
 
-def run_over_sources(shader: moderngl.ComputeShader, targets: SSPRTargets):
-    """One invocation per listed source."""
-    run_over_list(shader, targets.sources, StorageBinding.SOURCES)
+def run_over_sources(shader: moderngl.ComputeShader, targets: SSPRTargets, part: int):
+    """One invocation per source listed in `part` (EVERY_SOURCE or EDGE_SOURCES)."""
+    SOURCES_LIST.run_over(shader, targets.sources, part)

@@ -12,7 +12,7 @@ from ...errors import UserError
 from ...gl.bindings import ImageUnit, StorageBinding
 from ...gl.memory import RESOURCES
 from ...params import Params
-from ..compute import list_buffer, read_list
+from ..compute import ListShape
 from ..targets import reflection_texture, scaled_size
 
 EMPTY_HASH = 0xFFFFFFFF
@@ -22,8 +22,12 @@ MOTION_OFF_SCREEN = 2.0
 # The largest RT side each encoding can address (glsl/sspr_hash.glsl): the seed's hash keeps 12
 # bits per source coordinate, the exact encoding's source record 16.
 MAX_RT_SIDE = {"seed": 4096, "exact": 65536}
-SOURCE_ENTRY_UINTS = 1  # a listed source: x | y << 16 (glsl/sspr_sources.glsl)
-SHOWN_ENTRY_UINTS = 2   # a listed texel and the source it shows, each so (glsl/sspr_shown.glsl)
+# The sources Project runs over, x | y << 16: every one, then those at an edge again
+# (glsl/sspr_sources.glsl's parts, EVERY_SOURCE and EDGE_SOURCES).
+SOURCES_LIST = ListShape(StorageBinding.SOURCES, entry_uints=1, parts=2)
+EVERY_SOURCE, EDGE_SOURCES = 0, 1
+# The texels Resolve runs over and the source each shows, each so (glsl/sspr_shown.glsl).
+SHOWN_LIST = ListShape(StorageBinding.SHOWN, entry_uints=2)
 
 
 @dataclass(frozen=True)
@@ -115,9 +119,9 @@ class SSPRTargets:
         self.reflection = reflection_texture(ctx, layout.size)
         # The sources that reflect something, listed for Project (glsl/sspr_sources.glsl): room
         # for every RT texel.
-        self.sources = list_buffer(ctx, width * height, SOURCE_ENTRY_UINTS)
+        self.sources = SOURCES_LIST.make(ctx, 2 * width * height)  # a source at an edge is in both parts
         # The texels that show a source, and the source, listed for Resolve (glsl/sspr_shown.glsl).
-        self.shown = list_buffer(ctx, width * height, SHOWN_ENTRY_UINTS)
+        self.shown = SHOWN_LIST.make(ctx, width * height)
         if layout.walk_reach:
             self.walk_reach = ctx.texture(layout.size, 2, dtype="f2")  # rg16f: glsl/sspr_mirror.glsl
         if layout.history is not None:
@@ -151,17 +155,20 @@ class SSPRTargets:
         return np.frombuffer(self.projection.read(), np.uint32).reshape(self.layout.layers, height, width).copy()
 
     def read_lists(self) -> dict[str, np.ndarray]:
-        """The dump's view of the lists Project and Resolve ran over: each list's header (its
-        indirect dispatch's group counts and its length), which RT texels Project ran over, and the
-        source Resolve read for each texel it ran over (-1 for those it did not)."""
+        """The dump's view of the lists Project and Resolve ran over: each part's header (its
+        indirect dispatch's group counts and its length), the RT texels Project ran over and those
+        of them at an edge (which its second dispatch placed), and the source Resolve read for
+        each texel it ran over (-1 for those it did not)."""
         width, height = self.layout.size
-        sources_header, sources = read_list(self.sources, SOURCE_ENTRY_UINTS)
-        listed = np.zeros((height, width), bool)
-        listed[sources[:, 0] >> 16, sources[:, 0] & 0xFFFF] = True
-        shown_header, shown = read_list(self.shown, SHOWN_ENTRY_UINTS)
+        sources = SOURCES_LIST.read(self.sources)
+        listed = {}
+        for name, (_, entries) in zip(("listed_source", "edge_source"), sources, strict=True):
+            listed[name] = np.zeros((height, width), bool)
+            listed[name][entries[:, 0] >> 16, entries[:, 0] & 0xFFFF] = True
+        [(shown_header, shown)] = SHOWN_LIST.read(self.shown)
         shown_source = np.full((height, width, 2), -1, np.int32)
         shown_source[shown[:, 0] >> 16, shown[:, 0] & 0xFFFF] = np.stack([shown[:, 1] & 0xFFFF, shown[:, 1] >> 16], -1)
-        return {"sources_header": sources_header, "listed_source": listed,
+        return {"sources_header": np.stack([header for header, _ in sources]), **listed,
                 "shown_header": shown_header, "shown_source": shown_source}
 
     def keep_rejection(self, wanted: bool) -> None:
