@@ -3,6 +3,7 @@ sources whose sample stands off the plane, found in numpy from the dumped depth 
 (mirror_math.py), those at an edge once more, and Resolve over exactly the texels that show a
 source."""
 
+import dataclasses
 import math
 
 import numpy as np
@@ -109,3 +110,16 @@ def test_nothing_is_listed_where_nothing_stands_above_the_plane(ctx, write_scene
         assert_header_counts(part, 0)
     assert_header_counts(buffers["shown_header"], 0)
     assert not frame.reflection.any()
+
+
+def test_each_frame_starts_its_lists_empty(ctx, write_scene):
+    """A frame after one with many sources lists only its own: the lists are emptied every frame."""
+    scene = load_scene(write_scene(BOX_SCENE.format(extra=WALL)))
+    renderer = Renderer(ctx, scene)
+    full = renderer.render((96, 64), scene.params, dump=True).buffers
+    aside = dataclasses.replace(scene.camera, target=(2.0, 0.3, 0.0))  # the box near the screen's edge
+    again = renderer.render((96, 64), scene.params, aside, dump=True).buffers
+    fewer = int(again["listed_source"].sum())
+    assert 0 < fewer < int(full["listed_source"].sum())
+    assert_header_counts(again["sources_header"][0], fewer)
+    assert_header_counts(again["shown_header"], int((again["shown_source"][..., 0] >= 0).sum()))
