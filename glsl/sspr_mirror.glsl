@@ -1,5 +1,6 @@
 // Where a source texel's mirror image lands, and which target texels it covers: the math Project
-// and Pick share, so that both find the same height and the same footprint for a source, to the bit.
+// and Pick share, so that both find the same height and the same footprint for a source, to the bit
+// (and the Sources pass the first part of it, source_image, to list the sources that reflect).
 //
 // The mirror is one linear map of homogeneous NDC: unproject, reflect about the plane, project
 // again, composed on the CPU in double precision (FrameView.mirror_clip_from_ndc), so a source

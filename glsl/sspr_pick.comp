@@ -2,7 +2,9 @@
 // SSPR Pick (exact encoding only): after Project has left each texel the least height that
 // reached it, every listed source finds its coverage again and, where its own height is that least
 // height, records itself in layer 1. Ties (equal heights) go to the smallest packed source, so
-// the result does not depend on the order the invocations run in.
+// the result does not depend on the order the invocations run in. Like Project it runs over every
+// source with DEFER_EDGES (skipping those at an edge), then over the part EDGE_SOURCES Project
+// listed.
 layout(local_size_x = LIST_GROUP_SIZE) in;
 #include "sspr_hash.glsl"
 #include "sspr_projection.glsl"

@@ -4,7 +4,9 @@
 // RT). Mirrors the world point under it about the plane and writes its key, by atomic min, into
 // every target texel its quadrilateral covers (sspr_mirror.glsl): the seed's hash, or (exact) its
 // height above the plane. Where several sources cover one texel the lowest key wins: the one
-// nearest the plane, which a mirror shows in front.
+// nearest the plane, which a mirror shows in front. It runs twice (project.py): over every source
+// compiled with DEFER_EDGES, where a source at an edge lists itself in the part EDGE_SOURCES and
+// writes nothing, then without it over those alone.
 layout(local_size_x = LIST_GROUP_SIZE) in;
 #include "sspr_hash.glsl"
 #include "sspr_projection.glsl"

@@ -1,5 +1,5 @@
-// The source a texel shows, as Resolve shows it (and reprojects it for a temporal history): the
-// texel's own winner, or for a hole the first winner toward what lies farther along the reflected
+// The source a texel shows, as the Shown pass finds it for Resolve (which reads its colour, and its
+// motion for a temporal history): the texel's own winner, or for a hole the first winner toward what lies farther along the reflected
 // ray (where a point's image moves as the point rises), not the nearest, which would grow the
 // reflection of what is in front. Mostly holes are the sliver between an object and its
 // reflection, which an RT coarser than the screen leaves where the object's lowest samples miss
@@ -10,7 +10,7 @@
 // Clip coordinates of the world's down direction (a point at infinity): where a point's image moves
 // as the point rises, on the screen (its mirror image falls).
 uniform vec4 down_clip;
-uniform int hole_march;  // how many texels a hole looks for a filled one (resolve.py)
+uniform int hole_march;  // how many texels a hole looks for a filled one (shown.py)
 
 // EMPTY_HASH where neither the texel nor the march found one.
 uint shown_winner(ivec2 texel) {

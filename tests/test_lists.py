@@ -12,11 +12,14 @@ from mirror_math import rt_sources, source_images
 from scipy import ndimage
 from support import BOX_SCENE, WALL
 
+from sspr_gl.errors import UserError
 from sspr_gl.frame import Renderer
 from sspr_gl.params import ENCODINGS
-from sspr_gl.passes.compute import LIST_GROUP_SIZE
+from sspr_gl.passes import compute
+from sspr_gl.passes.compute import LIST_GROUP_SIZE, LIST_ROW_GROUPS
 from sspr_gl.passes.sspr.project import SELF_REFLECTION_FOOTPRINTS
 from sspr_gl.passes.sspr.shown import HOLE_MARCH
+from sspr_gl.passes.sspr.targets import Layout, _check_fits
 from sspr_gl.scene import load_scene
 
 MAX_IMAGE_STEP = 12.0  # glsl/sspr_mirror.glsl's: an image farther off the RT covers nothing on it
@@ -37,8 +40,9 @@ def render(ctx, path, size, **changes):
     return Renderer(ctx, scene).render(size, scene.params.replace(**changes), dump=True)
 
 
-def assert_header_counts(header, length):
-    assert header.tolist() == [math.ceil(length / LIST_GROUP_SIZE), 1, 1, length]
+def assert_header_counts(header, length, row_groups=LIST_ROW_GROUPS):
+    groups = math.ceil(length / LIST_GROUP_SIZE)
+    assert header.tolist() == [min(groups, row_groups), math.ceil(groups / row_groups), 1, length]
 
 
 @pytest.mark.parametrize("encoding", ENCODINGS)
@@ -123,3 +127,30 @@ def test_each_frame_starts_its_lists_empty(ctx, write_scene):
     assert 0 < fewer < int(full["listed_source"].sum())
     assert_header_counts(again["sources_header"][0], fewer)
     assert_header_counts(again["shown_header"], int((again["shown_source"][..., 0] >= 0).sum()))
+
+
+def test_a_long_list_is_dispatched_in_rows_of_groups(ctx, write_scene, monkeypatch):
+    """GL promises 65535 groups along an axis: a list's groups come in rows of LIST_ROW_GROUPS.
+    Rows of three groups (192 entries) give the same frame as one row, with the header counting
+    the rows."""
+    path = write_scene(BOX_SCENE.format(extra=WALL))
+    one_row = render(ctx, path, (160, 120))
+    monkeypatch.setattr(compute, "LIST_ROW_GROUPS", 3)
+    in_rows = render(ctx, path, (160, 120))  # a new renderer compiles its shaders for rows of three
+    every = in_rows.buffers["sources_header"][0]
+    assert every[1] > 3  # several rows, the last one partly filled
+    assert_header_counts(every, int(in_rows.buffers["listed_source"].sum()), row_groups=3)
+    assert_header_counts(in_rows.buffers["shown_header"], int((in_rows.buffers["shown_source"][..., 0] >= 0).sum()),
+                         row_groups=3)
+    np.testing.assert_array_equal(in_rows.reflection, one_row.reflection)
+    np.testing.assert_array_equal(in_rows.final, one_row.final)
+
+
+def test_lists_larger_than_a_storage_block_are_refused_with_one_line():
+    """Every RT texel may reflect, so the lists hold room for all: where that passes the GL's
+    largest storage block, the size is refused before anything is made."""
+    class Limits:
+        info = {"GL_MAX_TEXTURE_SIZE": 16384, "GL_MAX_SHADER_STORAGE_BLOCK_SIZE": 1 << 20}
+    _check_fits(Limits(), Layout((256, 256), "seed", "image"))  # 2 x 64 Ki sources of 4 bytes fit a MiB
+    with pytest.raises(UserError, match=r"512x512 needs lists of up to 2097184 bytes .* allows 1048576"):
+        _check_fits(Limits(), Layout((512, 512), "seed", "image"))

@@ -12,12 +12,13 @@ from ..gl import shaders
 from ..gl.uniforms import set_uniforms
 
 GROUP_SIZE = 8  # a 2D pass's groups are GROUP_SIZE x GROUP_SIZE texels
-LIST_GROUP_SIZE = GROUP_SIZE * GROUP_SIZE  # a pass over a list (glsl/sspr_sources.glsl) runs as many in a group
+LIST_GROUP_SIZE = GROUP_SIZE * GROUP_SIZE  # a pass over a list (glsl/indirect_list.glsl) runs as many in a group
+LIST_ROW_GROUPS = 1024  # ... and its groups in rows of this many (GL promises 65535 along an axis)
 
 
 def compute_shader(ctx: moderngl.Context, name: str, defines: dict | None = None) -> moderngl.ComputeShader:
     return shaders.compute_shader(ctx, name, {"GROUP_SIZE": GROUP_SIZE, "LIST_GROUP_SIZE": LIST_GROUP_SIZE,
-                                              **(defines or {})})
+                                              "LIST_ROW_GROUPS": LIST_ROW_GROUPS, **(defines or {})})
 
 
 class ShaderVariants:
@@ -45,8 +46,8 @@ def dispatch(shader: moderngl.ComputeShader, size: tuple[int, int]):
 # the list's storage, the dispatch its group counts.
 AFTER_LIST = moderngl.SHADER_STORAGE_BARRIER_BIT | moderngl.COMMAND_BARRIER_BIT
 # A part's header (glsl/indirect_list.glsl) as reset() starts it, empty: the group counts x, y, z
-# of the indirect dispatch over it, and its length.
-EMPTY_PART = (0, 1, 1, 0)
+# of the indirect dispatch over it (groups in a row, rows, 1), and its length.
+EMPTY_PART = (0, 0, 1, 0)
 
 
 @dataclass(frozen=True)
@@ -56,15 +57,21 @@ class ListShape:
     memory report sees it."""
     binding: int
     entry_uints: int
-    parts: int = 1
+    parts: int = 1  # 1 or 2: part 0 fills from the front, part 1 from the back
+
+    def __post_init__(self):
+        assert self.parts in (1, 2), self.parts
 
     @property
     def header_bytes(self) -> int:
         return self.parts * len(EMPTY_PART) * 4
 
+    def bytes_for(self, capacity: int) -> int:
+        return self.header_bytes + capacity * self.entry_uints * 4
+
     def make(self, ctx: moderngl.Context, capacity: int) -> moderngl.Buffer:
         """Room for `capacity` entries, all parts together."""
-        return ctx.buffer(reserve=self.header_bytes + capacity * self.entry_uints * 4)
+        return ctx.buffer(reserve=self.bytes_for(capacity))
 
     def reset(self, buffer: moderngl.Buffer) -> None:
         """Empty every part: a write from the CPU, which GL orders before the passes that follow."""

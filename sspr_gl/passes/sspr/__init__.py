@@ -2,7 +2,8 @@
 RT size ceil(W/s) x ceil(H/s), then Temporal with a history (temporal.py). Sources lists the RT
 texels whose sample reflects something, and Project and Pick run over that list; Shown lists the
 texels that show a source, and Resolve runs over that one (compute.py's lists: the heavy passes
-run only where there is work). Where the camera does not see the mirror, only Clear runs.
+run only where there is work). Where the camera does not see the mirror, only Clear runs (and
+Temporal, with a history).
 
 Like every reflection method (see passes/__init__.py), it takes the frame's colour and depth and
 gives one texture: premultiplied RGBA in the main camera's screen space. `encoding` picks what

@@ -7,6 +7,8 @@ Writes: layer 0 of targets.projection, by atomic min of each source's key into t
         its mirrored quadrilateral covers: the seed's hash, or (exact) its height above the plane.
 """
 
+from typing import NamedTuple
+
 import moderngl
 
 from ...gl.bindings import ImageUnit, TextureUnit
@@ -60,16 +62,21 @@ def mirror_uniforms(view: FrameView, params: Params, layout: Layout, sampling: S
     }
 
 
+class Dispatch(NamedTuple):
+    """One dispatch of a pass over the sources: the list's part it runs over, and whether it is
+    compiled without the code for edges (glsl/sspr_mirror.glsl's DEFER_EDGES)."""
+    part: int
+    defer_edges: bool
+
+
 class ProjectPass:
     shader_file = "sspr_project.comp"
     keeps_walk = True  # where the layout keeps the silhouette walk's reach: it writes it (Pick reads it)
-    # Its dispatches, in order: over every source, the edges deferred (the first lists them, as
-    # EDGE_SOURCES), then over the edge sources with the code for edges (glsl/sspr_mirror.glsl's
-    # DEFER_EDGES).
-    dispatches = ((EVERY_SOURCE, True), (EDGE_SOURCES, False))
+    lists_edges = True  # its first dispatch lists the sources at an edge (EDGE_SOURCES), for the second
+    # Over every source with the edges deferred, then over the sources at an edge with their code.
+    dispatches = (Dispatch(EVERY_SOURCE, defer_edges=True), Dispatch(EDGE_SOURCES, defer_edges=False))
 
     def __init__(self, ctx: moderngl.Context):
-        self.ctx = ctx
         self.shaders = ShaderVariants(ctx, self.shader_file)
 
     def run(self, frame: FrameTargets, targets: SSPRTargets, defines: dict, uniforms: dict):
@@ -86,6 +93,6 @@ class ProjectPass:
             # search length.
             set_uniforms(shader, {"rt_size": targets.size, **uniforms},
                          optional=frozenset({"silhouette_search"}) if walk_reach == 2 or defer_edges else frozenset())
-            if part == EDGE_SOURCES:
-                self.ctx.memory_barrier(AFTER_LIST)  # the first dispatch listed them
+            if part == EDGE_SOURCES and self.lists_edges:
+                self.shaders.ctx.memory_barrier(AFTER_LIST)  # the first dispatch listed them
             run_over_sources(shader, targets, part)

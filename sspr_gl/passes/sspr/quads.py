@@ -12,7 +12,7 @@ import numpy as np
 
 from ...gl.bindings import StorageBinding
 from ..targets import FrameTargets
-from .project import ProjectPass
+from .project import Dispatch, ProjectPass
 from .targets import EVERY_SOURCE, SSPRTargets
 
 VALUES_PER_SOURCE = 10  # covers, height, four corners (glsl/sspr_quads.comp)
@@ -23,7 +23,8 @@ class QuadsPass(ProjectPass):
     and what it writes differ."""
     shader_file = "sspr_quads.comp"
     keeps_walk = False  # it reads the walk's reach Project kept, as Pick does
-    dispatches = ((EVERY_SOURCE, False),)  # each source once, edges and all
+    lists_edges = False
+    dispatches = (Dispatch(EVERY_SOURCE, defer_edges=False),)  # each source once, edges and all
 
     def read(self, frame: FrameTargets, targets: SSPRTargets, defines: dict, uniforms: dict) -> dict[str, np.ndarray]:
         """The dump's arrays of every source's quadrilateral, with Project's defines and uniforms."""

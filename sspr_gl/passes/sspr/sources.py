@@ -31,8 +31,8 @@ class SourcesPass:
     def run(self, frame: FrameTargets, targets: SSPRTargets, uniforms: dict):
         """`uniforms`: Project's (project.mirror_uniforms)."""
         shader = self.shaders(targets.layout.sample_defines())
-        own = {name: value for name, value in uniforms.items() if name not in NEIGHBOURHOOD_UNIFORMS}
-        set_uniforms(shader, {"rt_size": targets.size, **own})
+        source_uniforms = {name: value for name, value in uniforms.items() if name not in NEIGHBOURHOOD_UNIFORMS}
+        set_uniforms(shader, {"rt_size": targets.size, **source_uniforms})
         SOURCES_LIST.reset(targets.sources)
         frame.depth.use(TextureUnit.SCENE_DEPTH)
         SOURCES_LIST.bind(targets.sources)

@@ -118,7 +118,7 @@ class SSPRTargets:
             self.projection = ctx.texture_array((width, height, layout.layers), 1, dtype="u4")  # r32ui
         self.reflection = reflection_texture(ctx, layout.size)
         # The sources that reflect something, listed for Project (glsl/sspr_sources.glsl): room
-        # for every RT texel.
+        # for every RT texel twice (in both parts).
         self.sources = SOURCES_LIST.make(ctx, 2 * width * height)  # a source at an edge is in both parts
         # The texels that show a source, and the source, listed for Resolve (glsl/sspr_shown.glsl).
         self.shown = SHOWN_LIST.make(ctx, width * height)
@@ -198,9 +198,14 @@ def _check_fits(ctx: moderngl.Context, layout: Layout) -> None:
     if max(width, height) > side:
         raise UserError(f"an SSPR target of {width}x{height} is larger than this GL's {side} "
                         f"texels per side: use a larger rt_scale or a smaller size")
+    limit = ctx.info["GL_MAX_SHADER_STORAGE_BLOCK_SIZE"]
     if layout.storage == "ssbo":
-        needed, limit = width * height * layout.layers * 4, ctx.info["GL_MAX_SHADER_STORAGE_BLOCK_SIZE"]
+        needed = width * height * layout.layers * 4
         if needed > limit:
             raise UserError(f"an SSPR target of {width}x{height} needs a storage buffer of {needed} "
                             f"bytes; this GL allows {limit}: use projection_buffer=image or a "
                             f"larger rt_scale")
+    lists = max(SOURCES_LIST.bytes_for(2 * width * height), SHOWN_LIST.bytes_for(width * height))
+    if lists > limit:
+        raise UserError(f"an SSPR target of {width}x{height} needs lists of up to {lists} bytes in one "
+                        f"storage buffer; this GL allows {limit}: use a larger rt_scale or a smaller size")

@@ -22,7 +22,7 @@ a single `sspr render`) shows Resolve's reflection, bit for bit, and only seeds 
 
 With temporal_jitter at RT scales above 1 each frame of a history samples its sources at another
 full-size texel of their RT texel's block and moves the RT's texel grid with them (`Sampling`:
-Project, Pick and Resolve read it), so that the history averages the whole block where one frame
+Sources, Project, Pick and Resolve read it), so that the history averages the whole block where one frame
 sees one texel of it.
 """
 from __future__ import annotations
