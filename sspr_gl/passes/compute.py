@@ -16,9 +16,13 @@ LIST_GROUP_SIZE = GROUP_SIZE * GROUP_SIZE  # a pass over a list (glsl/indirect_l
 LIST_ROW_GROUPS = 1024  # ... and its groups in rows of this many (GL promises 65535 along an axis)
 
 
+def work_group_defines() -> dict[str, int]:
+    """What every compute shader is compiled with (read when called, so that a test may change them)."""
+    return {"GROUP_SIZE": GROUP_SIZE, "LIST_GROUP_SIZE": LIST_GROUP_SIZE, "LIST_ROW_GROUPS": LIST_ROW_GROUPS}
+
+
 def compute_shader(ctx: moderngl.Context, name: str, defines: dict | None = None) -> moderngl.ComputeShader:
-    return shaders.compute_shader(ctx, name, {"GROUP_SIZE": GROUP_SIZE, "LIST_GROUP_SIZE": LIST_GROUP_SIZE,
-                                              "LIST_ROW_GROUPS": LIST_ROW_GROUPS, **(defines or {})})
+    return shaders.compute_shader(ctx, name, {**work_group_defines(), **(defines or {})})
 
 
 class ShaderVariants:
