@@ -39,7 +39,7 @@ layout(rg32f, binding = IMAGE_OUTPUT_EXTRA) uniform writeonly image2D motion;  /
 
 #if SURFACE_READ
 uniform float max_depth_step;       // sspr_mirror.glsl's: neighbouring samples on one surface
-uniform bool read_surface;          // false under an LR stretch, or where nothing was projected (resolve.py)
+uniform bool read_surface;          // false under an LR stretch (resolve.py)
 uniform vec2 target_shift;          // sspr_mirror.glsl's: where the texel's centre is on the screen
 
 // The neighbours a step ahead and a step back along `axis`, and whether each continues the
