@@ -64,7 +64,8 @@ class ListShape:
     parts: int = 1  # 1 or 2: part 0 fills from the front, part 1 from the back
 
     def __post_init__(self):
-        assert self.parts in (1, 2), self.parts
+        if self.parts not in (1, 2):
+            raise ValueError(f"a list has one part or two (from the front and from the back), not {self.parts}")
 
     @property
     def header_bytes(self) -> int:
@@ -85,8 +86,9 @@ class ListShape:
         buffer.bind_to_storage_buffer(self.binding)
 
     def run_over(self, shader: moderngl.ComputeShader, buffer: moderngl.Buffer, part: int = 0) -> None:
-        """One invocation per entry of `part`, LIST_GROUP_SIZE to a group (and a last group's spare
-        ones, which the shader skips: list_entry())."""
+        """One invocation per entry of `part`, LIST_GROUP_SIZE to a group and LIST_ROW_GROUPS
+        groups to a row (and the spare ones of the last group and row, which the shader skips:
+        list_entry())."""
         self.bind(buffer)
         set_uniforms(shader, {"list_part": part})
         shader.run_indirect(buffer, offset=part * len(EMPTY_PART) * 4)
