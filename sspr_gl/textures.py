@@ -8,6 +8,7 @@ bomb, so that no image can fill the memory or end a run with a traceback.
 from __future__ import annotations
 
 import warnings
+from functools import lru_cache
 from pathlib import Path
 
 import numpy as np
@@ -18,31 +19,51 @@ from .errors import UserError
 MAX_SIDE = 4096  # a tiling noise texture needs far less
 
 
-def _opened(path: Path, where: str) -> Image.Image:
+class _Unreadable(Exception):
+    """What is wrong with an image file, for read_rgba to name where the user set it."""
+
+
+def _opened(path: Path) -> Image.Image:
     try:
         with warnings.catch_warnings():
             warnings.simplefilter("error", Image.DecompressionBombWarning)
             image = Image.open(path)
     except (OSError, UnidentifiedImageError, Image.DecompressionBombError, Image.DecompressionBombWarning,
             ValueError) as error:
-        raise UserError(f"{where}: cannot read {path} as an image: {error}") from None
+        raise _Unreadable(f"cannot read {path} as an image: {error}") from None
     width, height = image.size
     if not (1 <= width <= MAX_SIDE and 1 <= height <= MAX_SIDE):
         image.close()
-        raise UserError(f"{where}: {path} is {width}x{height}; an image may be at most {MAX_SIDE}x{MAX_SIDE}")
+        raise _Unreadable(f"{path} is {width}x{height}; an image may be at most {MAX_SIDE}x{MAX_SIDE}")
     return image
+
+
+# One file's pixels, decoded once per version of it (its modification time and size): a parameter
+# check decodes the file, and the pass that uses it, or the next check (each change of a viewer
+# control checks every parameter), reads the same pixels again.
+@lru_cache(maxsize=1)
+def _decoded(path: Path, modified_ns: int, size: int) -> np.ndarray:
+    with _opened(path) as image:
+        try:
+            pixels = np.asarray(image.convert("RGBA"))
+        except (OSError, ValueError) as error:  # a header that decodes and pixels that do not
+            raise _Unreadable(f"cannot read {path} as an image: {error}") from None
+    pixels.setflags(write=False)  # shared by every caller
+    return pixels
 
 
 def check_image(path: Path, where: str) -> None:
     """Refuse what read_rgba would refuse (the image is at most MAX_SIDE a side, so decoding it to
-    find a truncated or corrupt file costs little), naming `where` as the user set it."""
+    find a truncated or corrupt file costs little, and once), naming `where` as the user set it."""
     read_rgba(path, where)
 
 
 def read_rgba(path: Path, where: str) -> np.ndarray:
-    """The image as uint8 RGBA (h, w, 4), top row first, as the file holds it."""
-    with _opened(path, where) as image:
-        try:
-            return np.asarray(image.convert("RGBA"))
-        except (OSError, ValueError) as error:  # a header that decodes and pixels that do not
-            raise UserError(f"{where}: cannot read {path} as an image: {error}") from None
+    """The image as uint8 RGBA (h, w, 4), top row first, as the file holds it (read-only)."""
+    try:
+        stat = path.stat()
+        return _decoded(path, stat.st_mtime_ns, stat.st_size)
+    except OSError as error:  # gone since it was named
+        raise UserError(f"{where}: cannot read {path} as an image: {error}") from None
+    except _Unreadable as problem:
+        raise UserError(f"{where}: {problem}") from None
