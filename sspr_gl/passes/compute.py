@@ -49,9 +49,10 @@ def dispatch(shader: moderngl.ComputeShader, size: tuple[int, int]):
 # The barrier between the pass that appends to a list and the dispatch over it: the shaders read
 # the list's storage, the dispatch its group counts.
 AFTER_LIST = moderngl.SHADER_STORAGE_BARRIER_BIT | moderngl.COMMAND_BARRIER_BIT
-# A part's header (glsl/indirect_list.glsl) as reset() starts it, empty: the group counts x, y, z
+# A part's header (glsl/indirect_list.glsl) as fill() starts it, empty: the group counts x, y, z
 # of the indirect dispatch over it (groups in a row, rows, 1), and its length.
 EMPTY_PART = (0, 0, 1, 0)
+PART_HEADER_BYTES = len(EMPTY_PART) * 4
 
 
 @dataclass(frozen=True)
@@ -69,7 +70,7 @@ class ListShape:
 
     @property
     def header_bytes(self) -> int:
-        return self.parts * len(EMPTY_PART) * 4
+        return self.parts * PART_HEADER_BYTES
 
     def bytes_for(self, capacity: int) -> int:
         return self.header_bytes + capacity * self.entry_uints * 4
@@ -78,20 +79,20 @@ class ListShape:
         """Room for `capacity` entries, all parts together."""
         return ctx.buffer(reserve=self.bytes_for(capacity))
 
-    def reset(self, buffer: moderngl.Buffer) -> None:
-        """Empty every part: a write from the CPU, which GL orders before the passes that follow."""
+    def fill(self, shader: moderngl.ComputeShader, buffer: moderngl.Buffer, size: tuple[int, int]) -> None:
+        """Empty every part (a write from the CPU, which GL orders before the passes that follow),
+        then run the shader that appends to the list over every texel of `size`."""
         buffer.write(np.array(EMPTY_PART * self.parts, np.uint32).tobytes())
-
-    def bind(self, buffer: moderngl.Buffer) -> None:
         buffer.bind_to_storage_buffer(self.binding)
+        dispatch(shader, size)
 
     def run_over(self, shader: moderngl.ComputeShader, buffer: moderngl.Buffer, part: int = 0) -> None:
         """One invocation per entry of `part`, LIST_GROUP_SIZE to a group and LIST_ROW_GROUPS
         groups to a row (and the spare ones of the last group and row, which the shader skips:
         list_entry())."""
-        self.bind(buffer)
+        buffer.bind_to_storage_buffer(self.binding)
         set_uniforms(shader, {"list_part": part})
-        shader.run_indirect(buffer, offset=part * len(EMPTY_PART) * 4)
+        shader.run_indirect(buffer, offset=part * PART_HEADER_BYTES)
 
     def read(self, buffer: moderngl.Buffer) -> list[tuple[np.ndarray, np.ndarray]]:
         """Each part's header (groups x, y, z, length) and entries (length, entry_uints), for the

@@ -19,8 +19,7 @@ from ...view import FrameView
 from ..compute import AFTER_LIST, ShaderVariants
 from ..targets import FrameTargets
 from .resolve import CENTRES, Sampling
-from .sources import run_over_sources
-from .targets import EDGE_SOURCES, EVERY_SOURCE, Layout, SSPRTargets
+from .targets import EDGE_SOURCES, EVERY_SOURCE, SOURCES_LIST, Layout, SSPRTargets
 
 # A source this close to the plane, in RT texel footprints at its distance, is taken to be on it:
 # its mirror image lies within a tenth of a texel of itself, so it could only reflect onto itself
@@ -95,4 +94,4 @@ class ProjectPass:
                          optional=frozenset({"silhouette_search"}) if walk_reach == 2 or defer_edges else frozenset())
             if part == EDGE_SOURCES and self.lists_edges:
                 self.shaders.ctx.memory_barrier(AFTER_LIST)  # the first dispatch listed them
-            run_over_sources(shader, targets, part)
+            SOURCES_LIST.run_over(shader, targets.sources, part)

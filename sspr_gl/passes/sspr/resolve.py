@@ -24,8 +24,7 @@ from ...params import Params
 from ...view import FrameView
 from ..compute import ShaderVariants
 from ..targets import FrameTargets
-from .shown import run_over_shown
-from .targets import SSPRTargets
+from .targets import SHOWN_LIST, SSPRTargets
 
 
 @dataclasses.dataclass(frozen=True)
@@ -81,4 +80,4 @@ class ResolvePass:
         targets.reflection.bind_to_image(ImageUnit.OUTPUT, read=False, write=True)
         if history_motion:
             targets.motion.bind_to_image(ImageUnit.OUTPUT_EXTRA, read=False, write=True)
-        run_over_shown(shader, targets)
+        SHOWN_LIST.run_over(shader, targets.shown)

@@ -7,14 +7,14 @@ Writes: targets.shown: each RT texel that shows a source (its own winner, or the
         counts of an indirect dispatch over them (glsl/indirect_list.glsl). The list is emptied
         from the CPU first, a write GL orders before the pass.
 
-Resolve runs over the list (run_over_shown), after the barrier compute.AFTER_LIST.
+Resolve runs over the list (SHOWN_LIST.run_over), after the barrier compute.AFTER_LIST.
 """
 
 import moderngl
 
 from ...gl.uniforms import set_uniforms
 from ...view import FrameView
-from ..compute import ShaderVariants, dispatch
+from ..compute import ShaderVariants
 from .targets import SHOWN_LIST, SSPRTargets
 
 # How many texels a hole looks for a filled one (glsl/sspr_winner.glsl). Two hold the sliver an RT
@@ -35,12 +35,5 @@ class ShownPass:
     def run(self, targets: SSPRTargets, view: FrameView):
         shader = self.shaders(targets.layout.projection_defines())
         set_uniforms(shader, {"rt_size": targets.size, **winner_uniforms(view)})
-        SHOWN_LIST.reset(targets.shown)
         targets.bind_projection()
-        SHOWN_LIST.bind(targets.shown)
-        dispatch(shader, targets.size)
-
-
-def run_over_shown(shader: moderngl.ComputeShader, targets: SSPRTargets):
-    """One invocation per listed texel."""
-    SHOWN_LIST.run_over(shader, targets.shown)
+        SHOWN_LIST.fill(shader, targets.shown, targets.size)

@@ -7,7 +7,7 @@ Writes: targets.sources: the RT texels whose sample reflects something (glsl/ssp
         first dispatch lists the part EDGE_SOURCES). The list is emptied from the CPU first, a
         write GL orders before the pass.
 
-Project, Pick and the dump's quadrilaterals run over the list (run_over_sources), after the
+Project, Pick and the dump's quadrilaterals run over the list (SOURCES_LIST.run_over), after the
 barrier compute.AFTER_LIST.
 """
 
@@ -15,7 +15,7 @@ import moderngl
 
 from ...gl.bindings import TextureUnit
 from ...gl.uniforms import set_uniforms
-from ..compute import ShaderVariants, dispatch
+from ..compute import ShaderVariants
 from ..targets import FrameTargets
 from .targets import SOURCES_LIST, SSPRTargets
 
@@ -33,12 +33,5 @@ class SourcesPass:
         shader = self.shaders(targets.layout.sample_defines())
         source_uniforms = {name: value for name, value in uniforms.items() if name not in NEIGHBOURHOOD_UNIFORMS}
         set_uniforms(shader, {"rt_size": targets.size, **source_uniforms})
-        SOURCES_LIST.reset(targets.sources)
         frame.depth.use(TextureUnit.SCENE_DEPTH)
-        SOURCES_LIST.bind(targets.sources)
-        dispatch(shader, targets.size)
-
-
-def run_over_sources(shader: moderngl.ComputeShader, targets: SSPRTargets, part: int):
-    """One invocation per source listed in `part` (EVERY_SOURCE or EDGE_SOURCES)."""
-    SOURCES_LIST.run_over(shader, targets.sources, part)
+        SOURCES_LIST.fill(shader, targets.sources, targets.size)
