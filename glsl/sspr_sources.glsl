@@ -1,4 +1,5 @@
-// The list of sources Project, Pick and the dump's quadrilaterals run over, each as x | y << 16.
+// The list of sources Project, Pick and the dump's quadrilaterals run over, each packed as the
+// exact encoding packs a source (sspr_hash.glsl's encode_source).
 // Part 0 (EVERY_SOURCE): the RT texels whose sample reflects something (sspr_mirror.glsl's
 // source_image; sspr_sources.comp makes it). Part 1 (EDGE_SOURCES): those of them with a corner the
 // surface does not run through (a silhouette, a crease, a fold, the RT's border), which Project's
@@ -9,17 +10,17 @@
 #define LIST_ENTRY_UINTS 1
 #define LIST_PARTS 2
 #include "indirect_list.glsl"
+#include "sspr_hash.glsl"
 const int EVERY_SOURCE = 0;
 const int EDGE_SOURCES = 1;
 
 void list_source(ivec2 source, int part) {
-    listed[list_append(part)] = uint(source.x) | (uint(source.y) << 16);
+    listed[list_append(part)] = encode_source(source);
 }
 
 bool listed_source(out ivec2 source) {
     uint first;
     bool listed_here = list_entry(first);
-    uint entry = listed_here ? listed[first] : 0u;
-    source = ivec2(entry & 0xFFFFu, entry >> 16);
+    source = decode_source(listed_here ? listed[first] : 0u);
     return listed_here;
 }

@@ -22,11 +22,11 @@ MOTION_OFF_SCREEN = 2.0
 # The largest RT side each encoding can address (glsl/sspr_hash.glsl): the seed's hash keeps 12
 # bits per source coordinate, the exact encoding's source record 16.
 MAX_RT_SIDE = {"seed": 4096, "exact": 65536}
-# The sources Project runs over, x | y << 16: every one, then those at an edge again
-# (glsl/sspr_sources.glsl's parts, EVERY_SOURCE and EDGE_SOURCES).
+# The sources Project runs over (packed as glsl/sspr_hash.glsl's encode_source): every one, then
+# those at an edge again (glsl/sspr_sources.glsl's parts, EVERY_SOURCE and EDGE_SOURCES).
 SOURCES_LIST = ListShape(StorageBinding.SOURCES, entry_uints=1, parts=2)
 EVERY_SOURCE, EDGE_SOURCES = 0, 1
-# The texels Resolve runs over and the source each shows, each so (glsl/sspr_shown.glsl).
+# The texels Resolve runs over and the source each shows, packed alike (glsl/sspr_shown.glsl).
 SHOWN_LIST = ListShape(StorageBinding.SHOWN, entry_uints=2)
 
 
@@ -163,11 +163,13 @@ class SSPRTargets:
         sources = SOURCES_LIST.read(self.sources)
         listed = {}
         for name, (_, entries) in zip(("listed_source", "edge_source"), sources, strict=True):
+            x, y = decode_exact_sources(entries[:, 0]).T  # packed as the exact encoding packs a source
             listed[name] = np.zeros((height, width), bool)
-            listed[name][entries[:, 0] >> 16, entries[:, 0] & 0xFFFF] = True
+            listed[name][y, x] = True
         [(shown_header, shown)] = SHOWN_LIST.read(self.shown)
+        x, y = decode_exact_sources(shown[:, 0]).T
         shown_source = np.full((height, width, 2), -1, np.int32)
-        shown_source[shown[:, 0] >> 16, shown[:, 0] & 0xFFFF] = np.stack([shown[:, 1] & 0xFFFF, shown[:, 1] >> 16], -1)
+        shown_source[y, x] = decode_exact_sources(shown[:, 1])
         return {"sources_header": np.stack([header for header, _ in sources]), **listed,
                 "shown_header": shown_header, "shown_source": shown_source}
 
