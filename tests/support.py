@@ -10,6 +10,8 @@ import moderngl
 import numpy as np
 
 from sspr_gl import cli
+from sspr_gl.frame import Renderer
+from sspr_gl.scene import load_scene
 
 
 def run_sspr(*args, cwd=None, env=None, timeout=120):
@@ -27,6 +29,13 @@ def run_in_process(argv):
         except SystemExit as exit_:
             code = exit_.code
     return code, stderr.getvalue()
+
+
+def render_dump(ctx, path, size, **changes):
+    """One frame of the scene file at `path` with its own parameters and `changes`, dumped, by a
+    renderer of its own (it compiles its shaders afresh)."""
+    scene = load_scene(path)
+    return Renderer(ctx, scene).render(size, scene.params.replace(**changes), dump=True)
 
 
 def reset_state(ctx):

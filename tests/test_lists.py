@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 from mirror_math import rt_sources, source_images
 from scipy import ndimage
-from support import BOX_SCENE, WALL
+from support import BOX_SCENE, WALL, render_dump
 
 from sspr_gl.errors import UserError
 from sspr_gl.frame import Renderer
@@ -35,11 +35,6 @@ RUG = """
 """
 
 
-def render(ctx, path, size, **changes):
-    scene = load_scene(path)
-    return Renderer(ctx, scene).render(size, scene.params.replace(**changes), dump=True)
-
-
 def assert_header_counts(header, length, row_groups=LIST_ROW_GROUPS):
     groups = math.ceil(length / LIST_GROUP_SIZE)
     assert header.tolist() == [min(groups, row_groups), math.ceil(groups / row_groups), 1, length]
@@ -48,7 +43,8 @@ def assert_header_counts(header, length, row_groups=LIST_ROW_GROUPS):
 @pytest.mark.parametrize("encoding", ENCODINGS)
 @pytest.mark.parametrize(("size", "rt_scale"), [((160, 120), 1), ((161, 97), 2), ((161, 97), 4)])
 def test_project_runs_over_the_sources_off_the_plane(ctx, write_scene, size, rt_scale, encoding):
-    frame = render(ctx, write_scene(BOX_SCENE.format(extra=WALL + RUG)), size, rt_scale=rt_scale, encoding=encoding)
+    path = write_scene(BOX_SCENE.format(extra=WALL + RUG))
+    frame = render_dump(ctx, path, size, rt_scale=rt_scale, encoding=encoding)
     buffers = frame.buffers
     world = rt_sources(buffers)["world"]
     images, _ = source_images(buffers, frame.params, frame.view.plane_y, frame.view.camera.forward[1])
@@ -89,7 +85,7 @@ def test_resolve_runs_over_the_texels_that_show_a_source(ctx, write_scene, size,
     """With the fades off every texel Resolve writes is fully present, so the texels it ran over
     are those with alpha; each reads its own winner, or a hole the winner of a texel its march
     reaches."""
-    frame = render(ctx, write_scene(BOX_SCENE.format(extra=WALL)), size, rt_scale=rt_scale, encoding=encoding)
+    frame = render_dump(ctx, write_scene(BOX_SCENE.format(extra=WALL)), size, rt_scale=rt_scale, encoding=encoding)
     buffers = frame.buffers
     shown_source = buffers["shown_source"]
     ran = shown_source[..., 0] >= 0
@@ -105,7 +101,7 @@ def test_resolve_runs_over_the_texels_that_show_a_source(ctx, write_scene, size,
 
 
 def test_nothing_is_listed_where_nothing_stands_above_the_plane(ctx, write_scene):
-    frame = render(ctx, write_scene(BOX_SCENE.format(extra="").replace("position = [0.0, 0.5, 0.0]",
+    frame = render_dump(ctx, write_scene(BOX_SCENE.format(extra="").replace("position = [0.0, 0.5, 0.0]",
                                                                         "position = [0.0, -0.5, 0.0]")), (64, 48))
     buffers = frame.buffers
     assert not buffers["listed_source"].any() and not buffers["edge_source"].any()
@@ -134,9 +130,9 @@ def test_a_long_list_is_dispatched_in_rows_of_groups(ctx, write_scene, monkeypat
     Rows of three groups (192 entries) give the same frame as one row, with the header counting
     the rows."""
     path = write_scene(BOX_SCENE.format(extra=WALL))
-    one_row = render(ctx, path, (160, 120))
+    one_row = render_dump(ctx, path, (160, 120))
     monkeypatch.setattr(compute, "LIST_ROW_GROUPS", 3)
-    in_rows = render(ctx, path, (160, 120))  # a new renderer compiles its shaders for rows of three
+    in_rows = render_dump(ctx, path, (160, 120))  # a new renderer compiles its shaders for rows of three
     every = in_rows.buffers["sources_header"][0]
     assert every[1] > 3  # several rows, the last one partly filled
     assert_header_counts(every, int(in_rows.buffers["listed_source"].sum()), row_groups=3)

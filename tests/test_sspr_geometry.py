@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 from mirror_math import edge_fade, footprint_reach, mirror, polygon_mask, project, rt_sources, smoothstep, source_images
 from scipy import ndimage
-from support import BOX_SCENE, FRONT_FACE, WALL
+from support import BOX_SCENE, FRONT_FACE, WALL, render_dump
 
 from sspr_gl.errors import UserError
 from sspr_gl.frame import Renderer
@@ -24,11 +24,6 @@ def written_mask(frame) -> np.ndarray:
     return frame.buffers["source"][..., 0] >= 0
 
 
-def render(ctx, path, size, **changes):
-    scene = load_scene(path)
-    return Renderer(ctx, scene).render(size, scene.params.replace(**changes), dump=True)
-
-
 def mirrored_face_mask(frame, face=FRONT_FACE) -> np.ndarray:
     """RT texels inside the screen image of the face's mirror image."""
     clip_from_world = frame.view.clip_from_world
@@ -41,7 +36,7 @@ def mirrored_face_mask(frame, face=FRONT_FACE) -> np.ndarray:
 @pytest.mark.parametrize("size", [(160, 120), (161, 97)])
 @pytest.mark.parametrize("rt_scale", [1, 2, 4, 8])
 def test_box_reflects_to_its_mirror_image_within_one_texel(ctx, write_scene, size, rt_scale, encoding):
-    frame = render(ctx, write_scene(BOX_SCENE.format(extra="")), size, rt_scale=rt_scale, encoding=encoding)
+    frame = render_dump(ctx, write_scene(BOX_SCENE.format(extra="")), size, rt_scale=rt_scale, encoding=encoding)
     assert frame.reflection_size == (-(-size[0] // rt_scale), -(-size[1] // rt_scale))
     covered = written_mask(frame)
     expected = mirrored_face_mask(frame)
@@ -90,7 +85,7 @@ def test_box_mirror_image_holds_on_hard_views(ctx, write_scene, view, rt_scale, 
 def test_source_nearest_the_plane_wins(ctx, write_scene):
     """A tall wall behind the box: its sources above the box's silhouette mirror into the box's
     mirror image too, and the box, nearer the plane, must win there, as in a real mirror."""
-    frame = render(ctx, write_scene(BOX_SCENE.format(extra=WALL)), (200, 150), rt_scale=1)
+    frame = render_dump(ctx, write_scene(BOX_SCENE.format(extra=WALL)), (200, 150), rt_scale=1)
     box_image = ndimage.binary_erosion(mirrored_face_mask(frame), np.ones((3, 3), bool))
 
     sources = rt_sources(frame.buffers)
