@@ -6,12 +6,19 @@
 // (docs/design.md, "Only where there is work"). A list may have parts, kinds of entry that the
 // pass over it runs one dispatch each, so that lanes side by side do alike work: part 0 fills the
 // entries from the front, part 1 from the back, each part with its own header. The includer
-// defines LIST_BINDING (its storage binding), LIST_ENTRY_UINTS and LIST_PARTS (1 or 2); compute.py
-// defines LIST_GROUP_SIZE and LIST_ROW_GROUPS for every shader.
+// defines LIST_BINDING (its storage binding), LIST_ENTRY_UINTS and LIST_PARTS (1 or 2), and may
+// define LIST_GROUP_ENTRIES, how many entries a work group of the dispatch over the list takes: by
+// default one for each of its LIST_GROUP_SIZE invocations, 1 where an entry is a tile that a whole
+// group works on (sspr_tiles.comp); compute.py defines LIST_GROUP_SIZE and LIST_ROW_GROUPS for every
+// shader.
 //
 // The groups of a dispatch over a part are laid out in rows of LIST_ROW_GROUPS: GL promises only
 // 65535 groups along an axis, which one row of 64 entries a group would exceed past about four
 // million entries (an RT of 3840x2160 where half its texels reflect).
+#include "indirect_groups.glsl"
+#ifndef LIST_GROUP_ENTRIES
+#define LIST_GROUP_ENTRIES LIST_GROUP_SIZE
+#endif
 layout(std430, binding = LIST_BINDING) buffer List {
     // Each part's indirect dispatch (x: its groups up to LIST_ROW_GROUPS, y: its rows, z: 1), then
     // its count.
@@ -29,10 +36,10 @@ uint entry_start(int part, uint index) {
 // Where a new entry of `part` goes. The order of the entries is the order the atomics ran in.
 uint list_append(int part) {
     uint index = atomicAdd(headers[4 * part + 3], 1u);
-    // One more group for each LIST_GROUP_SIZE entries, and one more row for each LIST_ROW_GROUPS
-    // groups: the first entry of each counts it.
-    if (index % uint(LIST_GROUP_SIZE) == 0u) {
-        uint group = index / uint(LIST_GROUP_SIZE);
+    // One more group for each LIST_GROUP_ENTRIES entries, and one more row for each
+    // LIST_ROW_GROUPS groups: the first entry of each counts it.
+    if (index % uint(LIST_GROUP_ENTRIES) == 0u) {
+        uint group = index / uint(LIST_GROUP_ENTRIES);
         if (group < uint(LIST_ROW_GROUPS)) atomicAdd(headers[4 * part], 1u);
         if (group % uint(LIST_ROW_GROUPS) == 0u) atomicAdd(headers[4 * part + 1], 1u);
     }
@@ -42,8 +49,7 @@ uint list_append(int part) {
 // Where the entry this invocation of the dispatch over `list_part` takes starts; false past the
 // end of the part (the last row's and the last group's spare invocations).
 bool list_entry(out uint first) {
-    uint group = gl_WorkGroupID.y * uint(LIST_ROW_GROUPS) + gl_WorkGroupID.x;
-    uint index = group * uint(LIST_GROUP_SIZE) + gl_LocalInvocationIndex;
+    uint index = list_group() * uint(LIST_GROUP_ENTRIES) + gl_LocalInvocationIndex % uint(LIST_GROUP_ENTRIES);
     first = entry_start(list_part, index);
     return index < headers[4 * list_part + 3];
 }

@@ -6,8 +6,10 @@
 // height above the plane. Where several sources cover one texel the lowest key wins: the one
 // nearest the plane, which a mirror shows in front. It runs twice (project.py): over every source
 // compiled with DEFER_EDGES, where a source at an edge lists itself in the part EDGE_SOURCES and
-// writes nothing, then without it over those alone.
+// writes nothing, then without it over those alone. It marks each tile of GROUP_SIZE x GROUP_SIZE
+// texels it writes into, for the passes after it to run near those alone (sspr_tiles.comp).
 layout(local_size_x = LIST_GROUP_SIZE) in;
+layout(r8ui, binding = IMAGE_WRITTEN_TILES) uniform writeonly uimage2D written_tiles;
 #include "sspr_hash.glsl"
 #include "sspr_projection.glsl"
 #include "sspr_mirror.glsl"
@@ -38,6 +40,7 @@ void main() {
             // would change nothing, however stale it is.
             if (covers(c0, c1, c2, c3, vec2(texel) + 0.5) && projection_load(texel, 0) > key) {
                 projection_min(texel, 0, key);
+                imageStore(written_tiles, texel / GROUP_SIZE, uvec4(1u));
             }
         }
     }

@@ -1,6 +1,8 @@
 #version 430
 // SSPR temporal history: blend this frame's reflection with the last frame's blend, reprojected,
-// per pixel of the history: the RT's texels, or with temporal_upsampling the screen's pixels.
+// per pixel of the history: the RT's texels, or with temporal_upsampling the screen's pixels. It
+// runs over the tiles of the history near a reflection (sspr_tiles.glsl): far from every texel
+// that shows something the blend is 0, and so are its samples' worth, which Clear wrote there.
 //
 // The history is read where the texel's shown point was in the last frame (Resolve's motion,
 // glsl/sspr_motion.glsl: a motion added to the pixel's centre, so that a still camera reads pixel
@@ -43,6 +45,7 @@ uniform float history_doubt;         // the difference from this frame at a samp
 uniform float sample_spread;
 uniform vec2 target_shift;           // sspr_mirror.glsl's: how far the RT's grid is moved
 #include "sspr_motion.glsl"
+#include "sspr_tiles.glsl"
 const float LEAST_NEARNESS = 1e-3;  // so that a pixel's weights never all vanish
 // ON_SAMPLES (temporal.py): the history is at the RT's size and its grid unmoved, so that every
 // pixel lies on its texel's sample. A software rasterizer pays for each read, so the pass then
@@ -79,9 +82,9 @@ vec2 motion_near(ivec2 texel, vec2 on_grid, bool shows, bool on_sample) {
 }
 
 void main() {
-    ivec2 pixel = ivec2(gl_GlobalInvocationID.xy);
+    ivec2 pixel;
     ivec2 history_size = imageSize(blended);  // the screen's, or the RT's (temporal.py)
-    if (any(greaterThanEqual(pixel, history_size))) return;
+    if (!listed_texel(pixel) || any(greaterThanEqual(pixel, history_size))) return;
     ivec2 full_size = textureSize(scene_depth, 0);
     // Where the pixel's centre lies on the RT's texel grid, moved with the frame's samples
     // (sspr_mirror.glsl's target_shift), the texel nearest it and how far, in screen pixels, that

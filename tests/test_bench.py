@@ -2,10 +2,12 @@
 are the ones the results say."""
 
 import json
+import math
 
 from PIL import Image
 from support import run_sspr
 
+from sspr_gl.passes.compute import GROUP_SIZE
 from sspr_gl.tools import motion
 from sspr_gl.tools.bench import MOTION_CONFIGS, configurations
 
@@ -56,11 +58,15 @@ def test_quick_bench_writes_report_results_and_plots(tmp_path):
         texels = row["rt_size"][0] * row["rt_size"][1]
         # Two half-float RGBA, two half floats of samples (at RT size: the bench upsamples no history),
         # and Resolve's motion for them: two floats.
-        history = [texels * 8] * 2 + [texels * 2] * 2 + [texels * 8] if row["settings"].get("temporal_history") else []
+        # and Resolve's motion for them: two floats; and the history's tiles the temporal pass runs over.
+        tiles = math.ceil(row["rt_size"][0] / GROUP_SIZE) * math.ceil(row["rt_size"][1] / GROUP_SIZE)
+        history = ([texels * 8] * 2 + [texels * 2] * 2 + [texels * 8] + [16 + tiles * 4]
+                   if row["settings"].get("temporal_history") else [])
         walk_reach = [texels * 4] if layers == 2 else []  # the exact encoding's, for Pick: two half floats
         # The lists Project and Resolve run over: a 16-byte header a part, then one uint a source
-        # (twice: one at an edge is listed again), two a texel.
-        lists = [32 + texels * 8, 16 + texels * 8]
+        # (twice: one at an edge is listed again), two a texel; a byte a tile for the tiles Project
+        # wrote into, and the list of tiles Shown runs over, a uint each.
+        lists = [32 + texels * 8, 16 + texels * 8, tiles, 16 + tiles * 4]
         assert ([m["bytes"] for m in row["memory"]["method"]]
                 == [texels * 4 * layers, texels * 4, *lists, *walk_reach, *history])
         assert sum(m["bytes"] for m in row["memory"]["frame"]) == 48 * 32 * 8

@@ -27,8 +27,8 @@ def test_render_writes_images_record_and_dump(tmp_path):
     assert record["params"]["rt_scale"] == 4
     assert record["plane_y"] == 0.0
     assert "llvmpipe" in record["renderer"]["GL_RENDERER"] or record["renderer"]["GL_RENDERER"]
-    assert set(record["timing"]["passes_ms"]) == {"scene", "sspr_clear", "sspr_sources", "sspr_project", "sspr_shown",
-                                                      "sspr_resolve", "floor"}
+    assert set(record["timing"]["passes_ms"]) == {"scene", "sspr_clear", "sspr_sources", "sspr_project", "sspr_tiles",
+                                                      "sspr_shown", "sspr_resolve", "floor"}
     camera = Camera(position=(0.5, 2.5, 6.0), target=(0.0, 0.6, 0.0), fov_y=45.0, near=0.1, far=60.0)
     assert np.allclose(record["matrices"]["view"], camera.eye_from_world())
     assert np.allclose(record["matrices"]["proj"], camera.clip_from_eye(96 / 64))

@@ -25,25 +25,25 @@ def test_frames_make_no_gpu_objects(ctx, creations):
     renderer.draw((64, 48), params.replace(fade_vertical=0.5, lr_stretch_intensity=1.0))
     assert creations == []
 
-    # The SSPR's projection, reflection and two lists at the new RT size, and Sources, Project (its
-    # two dispatches' variants) and Resolve compiled for the RT scale's sample stride
-    # (glsl/screen.glsl) ...
+    # The SSPR's projection, reflection, written tiles and three lists at the new RT size, and
+    # Sources, Project (its two dispatches' variants) and Resolve compiled for the RT scale's sample
+    # stride (glsl/screen.glsl) ...
     renderer.draw((64, 48), params.replace(rt_scale=4))
-    assert sorted(creations) == ["buffer"] * 2 + ["compute_shader"] * 4 + ["texture", "texture_array"]
+    assert sorted(creations) == ["buffer"] * 3 + ["compute_shader"] * 4 + ["texture"] * 2 + ["texture_array"]
     creations.clear()
     renderer.draw((80, 48), params.replace(rt_scale=4))  # ... which serve every size the scale divides
-    assert sorted(creations) == ["buffer", "buffer", "depth_texture", "framebuffer", "texture", "texture",
-                                 "texture_array"]
+    assert sorted(creations) == ["buffer"] * 3 + ["depth_texture", "framebuffer"] + ["texture"] * 3 + [
+        "texture_array"]
     creations.clear()
     renderer.draw((64, 48), params)  # and the first RT scale's shaders are still there
     assert "compute_shader" not in creations
 
 
 @pytest.mark.parametrize("change, made", [
-    # Project's and Pick's two dispatches and Shown (which read the projection buffer); the two
-    # lists, the walk's reach Project keeps for Pick, the reflection, two layers
-    ({"encoding": "exact"}, ["buffer"] * 2 + ["compute_shader"] * 5 + ["texture", "texture", "texture_array"]),
-    ({"projection_buffer": "ssbo"}, ["buffer"] * 3 + ["compute_shader"] * 3 + ["texture"]),
+    # Project's and Pick's two dispatches and Shown (which read the projection buffer); the three
+    # lists, the walk's reach Project keeps for Pick, the reflection, the written tiles, two layers
+    ({"encoding": "exact"}, ["buffer"] * 3 + ["compute_shader"] * 5 + ["texture"] * 3 + ["texture_array"]),
+    ({"projection_buffer": "ssbo"}, ["buffer"] * 4 + ["compute_shader"] * 3 + ["texture"] * 2),
 ])
 def test_an_sspr_variant_compiles_and_allocates_once(ctx, creations, change, made):
     """Its shaders once, its layout of the projection buffer (and only that) when it is chosen."""

@@ -1,7 +1,7 @@
 """The lists Project and Resolve run over (glsl/indirect_list.glsl): Project runs over exactly the
 sources whose sample stands off the plane, found in numpy from the dumped depth and matrices
-(mirror_math.py), those at an edge once more, and Resolve over exactly the texels that show a
-source."""
+(mirror_math.py), those at an edge once more, Shown over the tiles near what Project wrote, and
+Resolve over exactly the texels that show a source."""
 
 import dataclasses
 import math
@@ -19,7 +19,8 @@ from sspr_gl.passes import compute
 from sspr_gl.passes.compute import LIST_GROUP_SIZE, LIST_ROW_GROUPS
 from sspr_gl.passes.sspr.project import SELF_REFLECTION_FOOTPRINTS
 from sspr_gl.passes.sspr.shown import HOLE_MARCH
-from sspr_gl.passes.sspr.targets import Layout, _check_fits
+from sspr_gl.passes.sspr.targets import EMPTY_HASH, Layout, _check_fits
+from sspr_gl.passes.sspr.tiles import SHOWN_REACH
 from sspr_gl.scene import load_scene
 
 MAX_IMAGE_STEP = 12.0  # glsl/sspr_mirror.glsl's: an image farther off the RT covers nothing on it
@@ -35,9 +36,39 @@ RUG = """
 """
 
 
-def assert_header_counts(header, length, row_groups=LIST_ROW_GROUPS):
-    groups = math.ceil(length / LIST_GROUP_SIZE)
+TILE = 8  # texels a side: a tile is a work group of compute.GROUP_SIZE x GROUP_SIZE
+
+
+def assert_header_counts(header, length, row_groups=LIST_ROW_GROUPS, group_entries=LIST_GROUP_SIZE):
+    groups = math.ceil(length / group_entries)
     assert header.tolist() == [min(groups, row_groups), math.ceil(groups / row_groups), 1, length]
+
+
+def written_texels(buffers) -> np.ndarray:
+    """The RT texels Project wrote a key into, from the dumped projection buffer."""
+    return buffers["hash"] != EMPTY_HASH if "hash" in buffers else buffers["height"] >= 0
+
+
+def tiles_near(written: np.ndarray, reach: int) -> np.ndarray:
+    """The RT's tiles whose texels, widened by `reach`, overlap a tile holding a written texel:
+    what the Tiles pass lists from Project's marks (one a tile)."""
+    height, width = written.shape
+    rows, columns = math.ceil(height / TILE), math.ceil(width / TILE)
+    padded = np.zeros((rows * TILE, columns * TILE), bool)
+    padded[:height, :width] = written
+    marked = padded.reshape(rows, TILE, columns, TILE).any(axis=(1, 3))
+    near = np.zeros_like(marked)
+    for row in range(rows):
+        for column in range(columns):
+            first = (max(row * TILE - reach, 0) // TILE, max(column * TILE - reach, 0) // TILE)
+            last = (min(row * TILE + TILE - 1 + reach, height - 1) // TILE,
+                    min(column * TILE + TILE - 1 + reach, width - 1) // TILE)
+            near[row, column] = marked[first[0]:last[0] + 1, first[1]:last[1] + 1].any()
+    return near
+
+
+def texels_of(tiles: np.ndarray, shape: tuple[int, int]) -> np.ndarray:
+    return np.repeat(np.repeat(tiles, TILE, axis=0), TILE, axis=1)[:shape[0], :shape[1]]
 
 
 @pytest.mark.parametrize("encoding", ENCODINGS)
@@ -100,6 +131,24 @@ def test_resolve_runs_over_the_texels_that_show_a_source(ctx, write_scene, size,
     assert_header_counts(buffers["shown_header"], int(ran.sum()))
 
 
+@pytest.mark.parametrize("encoding", ENCODINGS)
+@pytest.mark.parametrize(("size", "rt_scale"), [((320, 240), 1), ((321, 197), 2)])
+def test_shown_runs_over_the_tiles_near_what_project_wrote(ctx, write_scene, size, rt_scale, encoding):
+    """Its tiles are those near a texel Project wrote into, found from the dumped projection, and
+    they hold every texel that shows a source (a hole's too): no reflection is lost by the texels
+    Shown does not run over."""
+    frame = render_dump(ctx, write_scene(BOX_SCENE.format(extra=WALL)), size, rt_scale=rt_scale, encoding=encoding)
+    buffers = frame.buffers
+    expected = tiles_near(written_texels(buffers), SHOWN_REACH)
+    assert expected.any() and not expected.all()
+    np.testing.assert_array_equal(buffers["shown_tiles"], expected)
+    assert_header_counts(buffers["shown_tiles_header"], int(expected.sum()), group_entries=1)
+    shows = frame.reflection[..., 3] > 0
+    assert shows.sum() > 50 and not (shows & ~texels_of(expected, shows.shape)).any()
+    holes = shows & ~written_texels(buffers)
+    assert holes.any()  # filled by the march, within the tiles
+
+
 def test_nothing_is_listed_where_nothing_stands_above_the_plane(ctx, write_scene):
     frame = render_dump(ctx, write_scene(BOX_SCENE.format(extra="").replace("position = [0.0, 0.5, 0.0]",
                                                                         "position = [0.0, -0.5, 0.0]")), (64, 48))
@@ -109,6 +158,8 @@ def test_nothing_is_listed_where_nothing_stands_above_the_plane(ctx, write_scene
     for part in buffers["sources_header"]:
         assert_header_counts(part, 0)
     assert_header_counts(buffers["shown_header"], 0)
+    assert not buffers["shown_tiles"].any()
+    assert_header_counts(buffers["shown_tiles_header"], 0, group_entries=1)
     assert not frame.reflection.any()
 
 
@@ -138,6 +189,9 @@ def test_a_long_list_is_dispatched_in_rows_of_groups(ctx, write_scene, monkeypat
     assert_header_counts(every, int(in_rows.buffers["listed_source"].sum()), row_groups=3)
     assert_header_counts(in_rows.buffers["shown_header"], int((in_rows.buffers["shown_source"][..., 0] >= 0).sum()),
                          row_groups=3)
+    tiles = in_rows.buffers["shown_tiles_header"]  # a group a tile
+    assert tiles[1] > 1
+    assert_header_counts(tiles, int(in_rows.buffers["shown_tiles"].sum()), row_groups=3, group_entries=1)
     np.testing.assert_array_equal(in_rows.reflection, one_row.reflection)
     np.testing.assert_array_equal(in_rows.final, one_row.final)
 

@@ -53,15 +53,19 @@ def test_sspr_memory_is_its_projection_layers_and_reflection_at_rt_size(renderer
                                                                         walk_reach):
     """And the lists Project and Resolve run over (a 16-byte header a part, then room for every RT
     texel: one uint a source, twice, as one at an edge is listed again; two a texel and its
-    source), and, where Pick would walk the silhouettes
-    again, the walk's reach Project keeps for it (two half floats per RT texel)."""
+    source), a byte per tile of 8x8 texels for those Project wrote into and the list of tiles
+    Shown runs over (a uint each), and, where Pick would walk the silhouettes again, the walk's
+    reach Project keeps for it (two half floats per RT texel)."""
     renderer = renderers("default")
     params = renderer.scene.params.replace(method="sspr", **settings)
     renderer.draw(SIZE, params)
     memory = memory_of(renderer, "sspr")
-    rt_texels = math.ceil(SIZE[0] / settings["rt_scale"]) * math.ceil(SIZE[1] / settings["rt_scale"])
+    rt_size = [math.ceil(side / settings["rt_scale"]) for side in SIZE]
+    rt_texels = math.prod(rt_size)
+    tiles = math.prod(math.ceil(side / 8) for side in rt_size)
     assert _bytes(memory["method"]) == {"targets.projection": projection_bytes, "targets.reflection": rt_texels * 4,
                                         "targets.sources": 32 + rt_texels * 8, "targets.shown": 16 + rt_texels * 8,
+                                        "targets.written_tiles": tiles, "targets.shown_tiles": 16 + tiles * 4,
                                         **({"targets.walk_reach": rt_texels * 4} if walk_reach else {})}
     assert _bytes(memory["frame"]) == {"color": 50 * 31 * 4, "depth": 50 * 31 * 4}  # RGBA8, 32-bit float
 

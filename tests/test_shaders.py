@@ -22,7 +22,7 @@ def test_include_expands_once_and_defines_follow_version():
     version = (resources.glsl_dir() / "sspr_project.comp").read_text().splitlines()[0]
     assert version.startswith("#version") and lines[0] == version and lines[1] == "#define GROUP_SIZE 8"
     assert files == ["sspr_project.comp", "sspr_hash.glsl", "sspr_projection.glsl", "sspr_mirror.glsl",
-                     "screen.glsl", "sspr_sources.glsl", "indirect_list.glsl"]
+                     "screen.glsl", "sspr_sources.glsl", "indirect_list.glsl", "indirect_groups.glsl"]
     assert source.count("uint encode_hash(") == 1
     assert "#include" not in source
 

@@ -2,6 +2,7 @@
 a resize and a parameter change drop it, a moved object's ghost goes within a few frames, the
 flicker metric reads what it claims, and no valid parameters give NaN."""
 
+import math
 import re
 import textwrap
 
@@ -16,6 +17,7 @@ from sspr_gl import resources
 from sspr_gl.frame import Renderer
 from sspr_gl.gl.memory import held_memory
 from sspr_gl.params import COLOR_READS, SPECS
+from sspr_gl.passes import sspr
 from sspr_gl.passes.compute import ShaderVariants
 from sspr_gl.passes.sspr.resolve import CENTRES, ResolvePass, Sampling
 from sspr_gl.passes.sspr.targets import MOTION_OFF_SCREEN
@@ -79,14 +81,15 @@ def test_a_cut_a_resize_and_a_parameter_change_drop_the_history(renderer):
 
 
 HISTORY_TARGETS = {"targets.history", "targets.blended", "targets.history_samples", "targets.blended_samples",
-                   "targets.motion"}
+                   "targets.motion", "targets.history_tiles"}
 
 
 @pytest.mark.parametrize("upsampling, history_size", [("off", (40, 23)), ("on", SIZE)])
 def test_the_history_holds_memory_only_while_it_is_on_at_its_own_size(renderer, upsampling, history_size):
     renderer.render(SIZE, renderer.scene.params)
     names = {row["name"] for row in held_memory(renderer.method("sspr"))}
-    assert names == {"targets.projection", "targets.reflection", "targets.sources", "targets.shown"}
+    assert names == {"targets.projection", "targets.reflection", "targets.sources", "targets.shown",
+                     "targets.written_tiles", "targets.shown_tiles"}
     renderer.render(SIZE, with_history(renderer, rt_scale=4, temporal_upsampling=upsampling))
     rows = {row["name"]: row for row in held_memory(renderer.method("sspr"))}
     assert set(rows) >= HISTORY_TARGETS
@@ -94,6 +97,8 @@ def test_the_history_holds_memory_only_while_it_is_on_at_its_own_size(renderer, 
     assert rows["targets.history"]["bytes"] == pixels * 8  # half-float RGBA
     assert rows["targets.history_samples"]["bytes"] == pixels * 2  # one half float
     assert rows["targets.motion"]["bytes"] == 40 * 23 * 8  # at the RT's size: two floats
+    tiles = math.ceil(history_size[0] / 8) * math.ceil(history_size[1] / 8)
+    assert rows["targets.history_tiles"]["bytes"] == 16 + tiles * 4  # the history's tiles of 8x8 pixels
     renderer.render(SIZE, renderer.scene.params)
     assert {row["name"] for row in held_memory(renderer.method("sspr"))} == names
 
@@ -240,6 +245,30 @@ def test_a_history_on_its_samples_blends_as_the_general_pass_does(ctx, rt_scale,
                                                       else defines))
     everywhere = frames()
     assert all(np.array_equal(a, b) for a, b in zip(on_samples, everywhere, strict=True))
+
+
+@pytest.mark.parametrize("changes", [{"rt_scale": 2, "temporal_jitter": "on"},
+                                     {"rt_scale": 4, "temporal_upsampling": "on", "temporal_jitter": "on"}])
+def test_the_temporal_pass_runs_near_the_reflection_and_blends_as_over_every_tile(ctx, changes, monkeypatch):
+    """Far from every texel that shows something the blend is 0, so the pass runs over the
+    history's tiles near what Project wrote: along a pan its frames are, bit for bit, those of a
+    pass over every tile (a reach that takes them all). A pan, as it moves the reflection far
+    enough in a frame for the blend beside it to hold some of the last frame's (with no reach past
+    the texels under a tile, it fails)."""
+    def frames():
+        renderer = Renderer(ctx, load_scene_text(textwrap.dedent(BOX_SCENE.format(extra="")), "box"))
+        params = with_history(renderer, 0.8, **changes)
+        return [renderer.render((320, 180), params, camera, dump=True)
+                for camera in motion.pan(renderer.scene.camera, 4)]
+    near = frames()
+    monkeypatch.setattr(sspr, "TEMPORAL_REACH", 10 ** 6)
+    everywhere = frames()
+    assert everywhere[-1].buffers["history_tiles"].all()
+    tiles = near[-1].buffers["history_tiles"]
+    assert tiles.any() and not tiles.all()
+    for ran_near, ran_everywhere in zip(near, everywhere, strict=True):
+        np.testing.assert_array_equal(ran_near.reflection, ran_everywhere.reflection)
+        np.testing.assert_array_equal(ran_near.final, ran_everywhere.final)
 
 
 def test_jitter_walks_every_texel_of_the_block_and_starts_at_the_centre():

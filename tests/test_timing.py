@@ -14,8 +14,8 @@ def test_wall_timer_keeps_every_frame(ctx, renderers):
     for _ in range(3):
         renderer.draw((48, 32), timer=timer)
     assert {name: len(values) for name, values in timer.samples_ms.items()} == {
-        "scene": 3, "sspr_clear": 3, "sspr_sources": 3, "sspr_project": 3, "sspr_shown": 3, "sspr_resolve": 3,
-        "floor": 3}
+        "scene": 3, "sspr_clear": 3, "sspr_sources": 3, "sspr_project": 3, "sspr_tiles": 3, "sspr_shown": 3,
+        "sspr_resolve": 3, "floor": 3}
     assert all(value >= 0 for value in timer.medians().values())
 
 

@@ -30,6 +30,7 @@ class ImageUnit(IntEnum):
     OUTPUT_EXTRA = 2   # a second result image of the same pass
     OUTPUT_THIRD = 3   # a third result image of the same pass
     WALK_REACH = 4     # the SSPR silhouette walk's reach per source, Project's for Pick (exact encoding)
+    WRITTEN_TILES = 5  # which tiles of the SSPR target Project wrote into
 
 
 class StorageBinding(IntEnum):
@@ -37,6 +38,7 @@ class StorageBinding(IntEnum):
     QUADS = 1          # the SSPR sources' mirrored quadrilaterals, for the dump
     SOURCES = 2        # the SSPR sources that reflect something, listed for Project
     SHOWN = 3          # the SSPR texels that show a source, with it, listed for Resolve
+    TILES = 4          # the SSPR tiles near what Project wrote, listed for Shown or the temporal pass
 
 
 PREFIXES = {TextureUnit: "TEXTURE", ImageUnit: "IMAGE", StorageBinding: "STORAGE"}

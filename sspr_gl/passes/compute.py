@@ -79,19 +79,26 @@ class ListShape:
         """Room for `capacity` entries, all parts together."""
         return ctx.buffer(reserve=self.bytes_for(capacity))
 
-    def fill(self, shader: moderngl.ComputeShader, buffer: moderngl.Buffer, size: tuple[int, int]) -> None:
-        """Empty every part (a write from the CPU, which GL orders before the passes that follow),
-        then run the shader that appends to the list over every texel of `size`."""
+    def empty(self, buffer: moderngl.Buffer) -> None:
+        """Empty every part (a write from the CPU, which GL orders before the passes that follow)
+        and bind the list for a shader to append to."""
         buffer.write(np.array(EMPTY_PART * self.parts, np.uint32).tobytes())
         buffer.bind_to_storage_buffer(self.binding)
+
+    def fill(self, shader: moderngl.ComputeShader, buffer: moderngl.Buffer, size: tuple[int, int]) -> None:
+        """Empty the list, then run the shader that appends to it over every texel of `size`."""
+        self.empty(buffer)
         dispatch(shader, size)
 
     def run_over(self, shader: moderngl.ComputeShader, buffer: moderngl.Buffer, part: int = 0) -> None:
-        """One invocation per entry of `part`, LIST_GROUP_SIZE to a group and LIST_ROW_GROUPS
-        groups to a row (and the spare ones of the last group and row, which the shader skips:
-        list_entry())."""
+        """The groups the list counted for `part`: one per LIST_GROUP_SIZE entries (or per entry,
+        for a list of tiles: glsl/sspr_tiles.glsl), LIST_ROW_GROUPS to a row (and the spare
+        invocations of the last group and row, which the shader skips: list_entry()). A list of
+        one part leaves `list_part` at its default, 0: a shader that runs over it and appends to
+        another list reads none."""
         buffer.bind_to_storage_buffer(self.binding)
-        set_uniforms(shader, {"list_part": part})
+        if self.parts > 1:
+            set_uniforms(shader, {"list_part": part})
         shader.run_indirect(buffer, offset=part * PART_HEADER_BYTES)
 
     def read(self, buffer: moderngl.Buffer) -> list[tuple[np.ndarray, np.ndarray]]:

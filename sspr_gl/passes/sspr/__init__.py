@@ -1,9 +1,10 @@
-"""Screen Space Planar Reflection: Clear -> Sources -> Project -> (Pick) -> Shown -> Resolve, at
-RT size ceil(W/s) x ceil(H/s), then Temporal with a history (temporal.py). Sources lists the RT
-texels whose sample reflects something, and Project and Pick run over that list; Shown lists the
-texels that show a source, and Resolve runs over that one (compute.py's lists: the heavy passes
-run only where there is work). Where the camera does not see the mirror, only Clear runs (and
-Temporal, with a history).
+"""Screen Space Planar Reflection: Clear -> Sources -> Project -> (Pick) -> Tiles -> Shown ->
+Resolve, at RT size ceil(W/s) x ceil(H/s), then Tiles -> Temporal with a history (temporal.py).
+Sources lists the RT texels whose sample reflects something, and Project and Pick run over that
+list; Tiles lists the tiles near those Project wrote into, and Shown runs over those and lists the
+texels that show a source, which Resolve runs over; the temporal pass runs over the history's
+tiles near them (compute.py's lists: the passes run only where there is work). Where the camera
+does not see the mirror, only Clear runs: nothing reflects, and what it cleared is the frame's.
 
 Like every reflection method (see passes/__init__.py), it takes the frame's colour and depth and
 gives one texture: premultiplied RGBA in the main camera's screen space. `encoding` picks what
@@ -17,7 +18,9 @@ no pass needs a barrier after them. A pass that runs over a list reads it throug
 and its dispatch's group counts as an indirect command: compute.AFTER_LIST (SHADER_STORAGE and
 COMMAND) follows each list's pass. Pick reads what Project's atomics wrote, and Shown what
 Project's or Pick's did, through image or buffer loads, so each is preceded by the barrier for
-that storage: SHADER_IMAGE_ACCESS for the image, SHADER_STORAGE for the buffer. After Resolve,
+that storage: SHADER_IMAGE_ACCESS for the image, SHADER_STORAGE for the buffer. The same
+SHADER_IMAGE_ACCESS orders Project's image stores of its written tiles before the Tiles passes'
+loads. After Resolve,
 the floor pass samples the reflection (TEXTURE_FETCH), and a dump's read-back and the next
 frame's clears and list writes must see this frame's shader writes (TEXTURE_UPDATE,
 BUFFER_UPDATE). The temporal pass samples Resolve's image writes, the reflection and the motion
@@ -55,6 +58,7 @@ from .targets import (
     walk_reach,
 )
 from .temporal import History, TemporalPass, history_size
+from .tiles import SHOWN_REACH, TEMPORAL_REACH, TilesPass
 
 __all__ = ["SSPR", "SSPRTargets", "decode_exact_sources", "decode_sources", "rt_size"]
 
@@ -73,6 +77,7 @@ class SSPR:
         self.project = ProjectPass(ctx)
         self.pick = PickPass(ctx)
         self.quads = QuadsPass(ctx)  # the dump's only
+        self.tiles = TilesPass(ctx)
         self.shown = ShownPass(ctx)
         self.resolve = ResolvePass(ctx)
         self.temporal = TemporalPass(ctx)
@@ -114,6 +119,9 @@ class SSPR:
                 with timer.measure("sspr_pick"):
                     self.pick.run(frame, self.targets, defines, uniforms)
             self.ctx.memory_barrier(between_passes)
+            with timer.measure("sspr_tiles"):
+                self.tiles.run(self.targets, self.targets.shown_tiles, size, SHOWN_REACH)
+            self.ctx.memory_barrier(AFTER_LIST)
             with timer.measure("sspr_shown"):
                 self.shown.run(self.targets, view)
             self.ctx.memory_barrier(AFTER_LIST)
@@ -127,7 +135,13 @@ class SSPR:
         if not keeps_history:
             return self.targets.reflection
         with timer.measure("sspr_temporal"):
-            self.temporal.run(frame, self.targets, params, previous, sampling)
+            if view.sees_mirror:
+                self.tiles.run(self.targets, self.targets.history_tiles, layout.history, TEMPORAL_REACH,
+                               sampling.target_shift(size, frame.size))
+                self.ctx.memory_barrier(AFTER_LIST)
+                self.temporal.run(frame, self.targets, params, previous, sampling)
+            else:
+                self.targets.swap_history()  # Clear made the blend: nothing reflects
         self.ctx.memory_barrier(moderngl.TEXTURE_FETCH_BARRIER_BIT | moderngl.TEXTURE_UPDATE_BARRIER_BIT
                                 | moderngl.SHADER_IMAGE_ACCESS_BARRIER_BIT)
         self.history.remember(view, params)

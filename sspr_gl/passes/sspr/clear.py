@@ -2,8 +2,11 @@
 
 Reads: nothing.
 Writes: every layer of targets.projection <- the empty value 0xFFFFFFFF (the passes after it
-        keep minimums); targets.reflection <- (0, 0, 0, 0); with a history, targets.motion <-
-        MOTION_OFF_SCREEN (what a texel that shows nothing has: Resolve writes only the others).
+        keep minimums); targets.reflection <- (0, 0, 0, 0); targets.written_tiles <- 0 (Project
+        marks the tiles it writes into); with a history, targets.motion <- MOTION_OFF_SCREEN (what
+        a texel that shows nothing has: Resolve writes only the others), and this frame's blend,
+        its samples' worth and the rejection view <- 0 (what the temporal pass would write far
+        from every reflection, where it does not run: tiles.py).
 
 glClearTexImage (the image) and glClearBufferData (the storage buffer) fill memory at the
 driver's speed: on llvmpipe about 30 times faster than a compute shader storing the same value
@@ -22,6 +25,7 @@ from .targets import EMPTY_HASH, MOTION_OFF_SCREEN, SSPRTargets
 GL_SHADER_STORAGE_BUFFER = 0x90D2
 GL_R32UI = 0x8236
 GL_RED_INTEGER = 0x8D94
+GL_RED = 0x1903
 GL_RG = 0x8227
 GL_RGBA = 0x1908
 GL_FLOAT = 0x1406
@@ -50,5 +54,10 @@ class ClearPass:
         else:
             _clear_texture(targets.projection, GL_RED_INTEGER, GL_UNSIGNED_INT, ctypes.byref(EMPTY))
         _clear_texture(targets.reflection, GL_RGBA, GL_UNSIGNED_BYTE, None)
+        _clear_texture(targets.written_tiles, GL_RED_INTEGER, GL_UNSIGNED_BYTE, None)
         if targets.layout.history is not None:
             _clear_texture(targets.motion, GL_RG, GL_FLOAT, ctypes.byref(NO_MOTION))
+            _clear_texture(targets.blended, GL_RGBA, GL_FLOAT, None)
+            _clear_texture(targets.blended_samples, GL_RED, GL_FLOAT, None)
+            if targets.rejection is not None:
+                _clear_texture(targets.rejection, GL_RED, GL_UNSIGNED_BYTE, None)

@@ -15,3 +15,4 @@ class PickPass(ProjectPass):
     shader_file = "sspr_pick.comp"
     keeps_walk = False
     lists_edges = False  # it reads the sources at an edge Project listed, behind the barrier after Project
+    marks_tiles = False  # it writes only where Project did

@@ -4,7 +4,8 @@ Reads: targets.sources (it runs over the sources listed there: sources.py); the 
        depth (around occluding edges, up to silhouette_search texels along them); the view, the
        plane and the SSPRRender parameters.
 Writes: layer 0 of targets.projection, by atomic min of each source's key into the target texels
-        its mirrored quadrilateral covers: the seed's hash, or (exact) its height above the plane.
+        its mirrored quadrilateral covers: the seed's hash, or (exact) its height above the plane;
+        targets.written_tiles: 1 in each tile it writes into (tiles.py lists the tiles near them).
 """
 
 from typing import NamedTuple
@@ -72,6 +73,7 @@ class ProjectPass:
     shader_file = "sspr_project.comp"
     keeps_walk = True  # where the layout keeps the silhouette walk's reach: it writes it (Pick reads it)
     lists_edges = True  # its first dispatch lists the sources at an edge (EDGE_SOURCES), for the second
+    marks_tiles = True  # it marks the tiles it writes into (targets.written_tiles)
     # Over every source with the edges deferred, then over the sources at an edge with their code.
     dispatches = (Dispatch(EVERY_SOURCE, defer_edges=True), Dispatch(EDGE_SOURCES, defer_edges=False))
 
@@ -83,6 +85,8 @@ class ProjectPass:
         walk_reach = (1 if self.keeps_walk else 2) if layout.walk_reach else 0
         frame.depth.use(TextureUnit.SCENE_DEPTH)
         targets.bind_projection()
+        if self.marks_tiles:
+            targets.written_tiles.bind_to_image(ImageUnit.WRITTEN_TILES, read=False, write=True)
         if layout.walk_reach:
             targets.walk_reach.bind_to_image(ImageUnit.WALK_REACH, read=not self.keeps_walk, write=self.keeps_walk)
         for part, defer_edges in self.dispatches:

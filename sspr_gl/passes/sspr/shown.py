@@ -1,7 +1,8 @@
 """SSPR Shown: the list of texels Resolve runs over (glsl/sspr_shown.comp).
 
-Reads: the winner layer of targets.projection (the hash, or the exact encoding's picked source);
-       the view (where a hole looks for a winner: glsl/sspr_winner.glsl).
+Reads: targets.shown_tiles (it runs over the texels of the tiles listed there: tiles.py); the
+       winner layer of targets.projection (the hash, or the exact encoding's picked source); the
+       view (where a hole looks for a winner: glsl/sspr_winner.glsl).
 Writes: targets.shown: each RT texel that shows a source (its own winner, or the one a hole's
         march found) with that source, in the order the shader's atomics ran, behind the group
         counts of an indirect dispatch over them (glsl/indirect_list.glsl). The list is emptied
@@ -15,7 +16,7 @@ import moderngl
 from ...gl.uniforms import set_uniforms
 from ...view import FrameView
 from ..compute import ShaderVariants
-from .targets import SHOWN_LIST, SSPRTargets
+from .targets import SHOWN_LIST, TILES_LIST, SSPRTargets
 
 # How many texels a hole looks for a filled one (glsl/sspr_winner.glsl). Two hold the sliver an RT
 # coarser than the screen leaves between an object and its reflection; the gap to the ceiling and
@@ -36,4 +37,5 @@ class ShownPass:
         shader = self.shaders(targets.layout.projection_defines())
         set_uniforms(shader, {"rt_size": targets.size, **winner_uniforms(view)})
         targets.bind_projection()
-        SHOWN_LIST.fill(shader, targets.shown, targets.size)
+        SHOWN_LIST.empty(targets.shown)
+        TILES_LIST.run_over(shader, targets.shown_tiles)

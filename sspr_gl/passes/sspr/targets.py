@@ -3,6 +3,7 @@ once per layout, never per frame."""
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import moderngl
@@ -12,7 +13,7 @@ from ...errors import UserError
 from ...gl.bindings import ImageUnit, StorageBinding
 from ...gl.memory import RESOURCES
 from ...params import Params
-from ..compute import ListShape
+from ..compute import GROUP_SIZE, ListShape
 from ..targets import reflection_texture, scaled_size
 
 EMPTY_HASH = 0xFFFFFFFF
@@ -28,6 +29,14 @@ SOURCES_LIST = ListShape(StorageBinding.SOURCES, entry_uints=1, parts=2)
 EVERY_SOURCE, EDGE_SOURCES = 0, 1
 # The texels Resolve runs over and the source each shows, packed alike (glsl/sspr_shown.glsl).
 SHOWN_LIST = ListShape(StorageBinding.SHOWN, entry_uints=2)
+# The tiles of a grid (the RT's, or a temporal history's) near what Project wrote, packed alike: the
+# Shown and temporal passes run over them (glsl/sspr_tiles.glsl).
+TILES_LIST = ListShape(StorageBinding.TILES, entry_uints=1)
+
+
+def tiles_size(size: tuple[int, int]) -> tuple[int, int]:
+    """The grid of tiles of a grid of `size`: GROUP_SIZE x GROUP_SIZE texels each."""
+    return (-(-size[0] // GROUP_SIZE), -(-size[1] // GROUP_SIZE))
 
 
 @dataclass(frozen=True)
@@ -122,6 +131,9 @@ class SSPRTargets:
         self.sources = SOURCES_LIST.make(ctx, 2 * width * height)  # a source at an edge is in both parts
         # The texels that show a source, and the source, listed for Resolve (glsl/sspr_shown.glsl).
         self.shown = SHOWN_LIST.make(ctx, width * height)
+        # Which tiles Project wrote into (r8ui), and the tiles near them that Shown runs over.
+        self.written_tiles = ctx.texture(tiles_size(layout.size), 1, dtype="u1")
+        self.shown_tiles = TILES_LIST.make(ctx, math.prod(tiles_size(layout.size)))
         if layout.walk_reach:
             self.walk_reach = ctx.texture(layout.size, 2, dtype="f2")  # rg16f: glsl/sspr_mirror.glsl
         if layout.history is not None:
@@ -136,6 +148,8 @@ class SSPRTargets:
             # frame's (Resolve's, for the temporal pass): full floats, as a motion of a whole
             # screen must still land on its pixel.
             self.motion = ctx.texture(layout.size, 2, dtype="f4")
+            # The tiles of the history near what Project wrote, which the temporal pass runs over.
+            self.history_tiles = TILES_LIST.make(ctx, math.prod(tiles_size(layout.history)))
         self.rejection: moderngl.Texture | None = None  # keep_rejection()
 
     @property
@@ -157,8 +171,9 @@ class SSPRTargets:
     def read_lists(self) -> dict[str, np.ndarray]:
         """The dump's view of the lists Project and Resolve ran over: each part's header (its
         indirect dispatch's group counts and its length), the RT texels Project ran over and those
-        of them at an edge (which its second dispatch placed), and the source Resolve read for
-        each texel it ran over (-1 for those it did not)."""
+        of them at an edge (which its second dispatch placed), the source Resolve read for each
+        texel it ran over (-1 for those it did not), and the tiles (rows, columns) Shown and the
+        temporal pass ran over, with their headers."""
         width, height = self.layout.size
         sources = SOURCES_LIST.read(self.sources)
         listed = {}
@@ -170,6 +185,16 @@ class SSPRTargets:
         x, y = decode_exact_sources(shown[:, 0]).T
         shown_source = np.full((height, width, 2), -1, np.int32)
         shown_source[y, x] = decode_exact_sources(shown[:, 1])
+        tiles = {"shown": (self.shown_tiles, self.layout.size)}
+        if self.layout.history is not None:
+            tiles["history"] = (self.history_tiles, self.layout.history)
+        for name, (buffer, grid) in tiles.items():
+            [(header, entries)] = TILES_LIST.read(buffer)
+            columns, rows = tiles_size(grid)
+            listed[f"{name}_tiles"] = np.zeros((rows, columns), bool)
+            x, y = decode_exact_sources(entries[:, 0]).T
+            listed[f"{name}_tiles"][y, x] = True
+            listed[f"{name}_tiles_header"] = header
         return {"sources_header": np.stack([header for header, _ in sources]), **listed,
                 "shown_header": shown_header, "shown_source": shown_source}
 

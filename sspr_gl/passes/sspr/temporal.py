@@ -1,6 +1,7 @@
 """SSPR temporal history (glsl/sspr_temporal.comp), when temporal_history > 0.
 
-Reads: Resolve's reflection of this frame and targets.motion (where each texel's shown point was
+Reads: targets.history_tiles (it runs over the pixels of the tiles listed there, those near a
+       reflection: tiles.py); Resolve's reflection of this frame and targets.motion (where each texel's shown point was
        in the last frame's view, as Resolve found it from the texel's source; Clear's
        MOTION_OFF_SCREEN where nothing shows, where a pixel at a reflection's outline between the
        samples reads a neighbouring texel's instead); targets.history
@@ -9,7 +10,9 @@ Reads: Resolve's reflection of this frame and targets.motion (where each texel's
 Writes: targets.blended (half-float RGBA) and targets.blended_samples: this frame's reflection
         blended with the last one's, reprojected through the mirror and clamped to this frame's
         neighbourhood; where the viewer shows it, targets.rejection (how much of the history the
-        clamp cut away). Then each pair swaps, so the blend is the next frame's history.
+        clamp cut away). Then each pair swaps, so the blend is the next frame's history. Far
+        from every reflection of this frame the blend keeps Clear's 0: there the history's
+        samples' worth starts again, and the rejection view shows nothing cut.
 
 The history is at the RT's size, or with temporal_upsampling at the screen's (`history_size`):
 temporal upsampling, where each pixel gathers what the RT's samples show near it as they move
@@ -38,11 +41,11 @@ from ...gl.bindings import ImageUnit, TextureUnit
 from ...gl.uniforms import set_uniforms
 from ...params import SPECS, Params
 from ...view import FrameView
-from ..compute import ShaderVariants, dispatch
+from ..compute import ShaderVariants
 from ..floor import FLOOR_PARAMS
 from ..targets import FrameTargets
 from .resolve import CENTRES, Sampling
-from .targets import SSPRTargets
+from .targets import TILES_LIST, SSPRTargets
 
 # A frame whose camera turned or moved more than this since the last is a cut: a 60 Hz pan at
 # 15 degrees a frame is 900 degrees a second, a dolly by a quarter of the distance to what the
@@ -160,5 +163,5 @@ class TemporalPass:
         targets.blended_samples.bind_to_image(ImageUnit.OUTPUT_THIRD, read=False, write=True)
         if targets.rejection is not None:
             targets.rejection.bind_to_image(ImageUnit.OUTPUT_EXTRA, read=False, write=True)
-        dispatch(shader, targets.layout.history)
+        TILES_LIST.run_over(shader, targets.history_tiles)
         targets.swap_history()
