@@ -20,10 +20,9 @@ COMMAND) follows each list's pass. Pick reads what Project's atomics wrote, and 
 Project's or Pick's did, through image or buffer loads, so each is preceded by the barrier for
 that storage: SHADER_IMAGE_ACCESS for the image, SHADER_STORAGE for the buffer. The same
 SHADER_IMAGE_ACCESS orders Project's image stores of its written tiles before the Tiles passes'
-loads. After Resolve,
-the floor pass samples the reflection (TEXTURE_FETCH), and a dump's read-back and the next
-frame's clears and list writes must see this frame's shader writes (TEXTURE_UPDATE,
-BUFFER_UPDATE). The temporal pass samples Resolve's image writes, the reflection and the motion
+loads. After Resolve, the floor pass samples the reflection (TEXTURE_FETCH), and a dump's
+read-back and the next frame's clears and list writes must see this frame's shader writes
+(TEXTURE_UPDATE, BUFFER_UPDATE). The temporal pass samples Resolve's image writes, the reflection and the motion
 (TEXTURE_FETCH, the same barrier); the floor pass and the next frame's temporal pass sample its
 image writes (TEXTURE_FETCH again), and before it writes, the texture it writes must be done
 with as the last frame's history (SHADER_IMAGE_ACCESS, which also orders earlier reads before
