@@ -42,7 +42,8 @@ def test_render_writes_images_record_and_dump(tmp_path):
                 "source_height": ("float32", (16, 24)), "listed_source": ("bool", (16, 24)),
                 "shown_source": ("int32", (16, 24, 2)), "sources_header": ("uint32", (2, 4)),
                 "edge_source": ("bool", (16, 24)),
-                "shown_header": ("uint32", (4,))}
+                "shown_header": ("uint32", (4,)), "shown_tiles": ("bool", (2, 3)),  # tiles of 8x8 RT texels
+                "shown_tiles_header": ("uint32", (4,))}
     assert {key: (str(dump[key].dtype), dump[key].shape) for key in dump.files} == expected
     assert np.array_equal(dump["source"], decode_sources(dump["hash"]))
     assert np.allclose(dump["proj"] @ dump["view"], camera.clip_from_eye(1.5) @ camera.eye_from_world(), atol=1e-6)
@@ -158,6 +159,15 @@ def test_missing_gl_driver_is_one_message_with_the_install_hint(tmp_path, monkey
     assert code == 2
     assert "libegl1 libegl-mesa0 libgl1-mesa-dri" in stderr and stderr.count("\n") == 1
     assert not (tmp_path / "out").exists()
+
+
+def test_reference_flag_takes_a_history_upsampled_to_the_screen(tmp_path):
+    """Its reflection is the screen's size, its sources the RT's: both are read at their own."""
+    code, stderr = run_in_process(["render", "--out", str(tmp_path / "out"), "--size", "64x48", "--reference",
+                                   "--set", "temporal_history=0.5", "--set", "temporal_upsampling=on",
+                                   "--set", "rt_scale=2"])
+    assert code == 0, stderr
+    assert json.loads((tmp_path / "out" / "render.json").read_text())["metrics"]["holes"] is not None
 
 
 def test_reference_flag_writes_the_reference_its_error_map_and_metrics(tmp_path):

@@ -49,6 +49,19 @@ def test_filled_mask_takes_the_nearest_reflection_texel():
     assert np.array_equal(filled, expected)
 
 
+def test_filled_mask_reads_a_screen_size_reflection_and_rt_size_sources_each_at_their_own_size():
+    """With an upsampled history the SSPR's reflection is the screen's and its sources the RT's."""
+    reflection = np.zeros((4, 6, 4))
+    reflection[0, 0, 3] = 1.0
+    source = np.full((2, 3, 2), -1)
+    source[1, 2] = (0, 0)  # a texel a fade took to nothing: reached, not a hole
+    filled = metrics.filled_mask({"reflection": reflection, "source": source}, (6, 4))
+    expected = np.zeros((4, 6), bool)
+    expected[0, 0] = True
+    expected[2:4, 4:6] = True
+    assert np.array_equal(filled, expected)
+
+
 def test_perceptual_metrics_are_zero_error_on_identical_images():
     rng = np.random.default_rng(1)
     image = rng.random((32, 48, 4)).astype(np.float32)

@@ -136,14 +136,19 @@ def filled_mask(buffers: dict, size: tuple[int, int]) -> np.ndarray:
     """Full-size pixels whose nearest reflection texel holds a reflection: it has any alpha, or
     (where the method says which texels a source reached, as the SSPR's "source" does) a source
     reached it, so that a texel a fade has taken to nothing is not counted a hole."""
+    filled = _nearest(buffers["reflection"][..., 3] > 0, size)
+    if "source" in buffers:  # at the RT's size, also where an upsampled history makes the reflection the screen's
+        filled |= _nearest(buffers["source"][..., 0] >= 0, size)
+    return filled
+
+
+def _nearest(texels: np.ndarray, size: tuple[int, int]) -> np.ndarray:
+    """A mask of texels read at the nearest texel of each full-size pixel."""
     width, height = size
-    written = buffers["reflection"][..., 3] > 0
-    if "source" in buffers:
-        written = written | (buffers["source"][..., 0] >= 0)
-    rt_height, rt_width = written.shape[:2]
-    column = (np.arange(width) + 0.5) * rt_width // width
-    row = (np.arange(height) + 0.5) * rt_height // height
-    return written[row.astype(int)][:, column.astype(int)]
+    texel_height, texel_width = texels.shape[:2]
+    column = (np.arange(width) + 0.5) * texel_width // width
+    row = (np.arange(height) + 0.5) * texel_height // height
+    return texels[row.astype(int)][:, column.astype(int)]
 
 
 def coverage(filled: np.ndarray, available: np.ndarray, floor: np.ndarray) -> dict:
