@@ -64,11 +64,17 @@ def write_outputs(directory: Path, outputs: dict[str, Callable[[Path], None]], o
             temporary = directory / f".{name}.{os.getpid()}.partial"
             staged.append((temporary, directory / name))
             write(temporary)
+        # What a move or a removal could not replace (a directory, a device) is refused before
+        # anything moves: the set lands whole or not at all.
+        stale = [directory / name for name in set(owned) - set(outputs)]
+        for path in [final for _, final in staged] + stale:
+            if (path.exists() or path.is_symlink()) and not (path.is_file() or path.is_symlink()):
+                raise UserError(f"{flag} {directory}: {path.name} is there and is not a file: remove it")
         with _ctrl_c_held():
             for temporary, final in staged:
                 os.replace(temporary, final)
-            for stale in set(owned) - set(outputs):
-                (directory / stale).unlink(missing_ok=True)
+            for path in stale:
+                path.unlink(missing_ok=True)
     except OSError as error:
         raise UserError(f"{flag} {directory}: cannot write: {error}") from None
     finally:

@@ -43,6 +43,7 @@ def write_preset(path: Path, params: Params, camera: Camera) -> None:
 def load_preset(path: Path, scene: Scene) -> Scene:
     """`scene` with the preset's parameters and camera; a bad file raises UserError naming the key."""
     root = read_toml(path)
+    root.known.append("camera")  # optional, and named among the known keys where another is not
     camera = read_camera(root.table("camera")) if "camera" in root.data else scene.camera
     tables = {group: root.table(group, {}) for group in params_module.GROUPS}
     root.finish()

@@ -44,7 +44,13 @@ PRIMITIVES = {
     "cylinder of 10^8 sections": ('shape = "cylinder"\nsections = 100000000', "sections", "100000000"),
     "torus past the cap": ('shape = "torus"\nsections = 2000', "sections = 2000", "at most 1,000,000"),
     "sphere past a float's count": ('shape = "sphere"\nsubdivisions = 1000000', "subdivisions = 1000000",
-                                    "over 1e308"),
+                                    "more than 10^15"),
+    "cylinder just past the cap": ('shape = "cylinder"\nsections = 250001', "makes 1,000,004 triangles"),
+    # Sizes the checks let through that float precision does not: trimesh merges all of a cone's
+    # vertices, and divides by zero on the sphere (a numpy warning, then NaN vertices).
+    "cone too small for floats": ('shape = "cone"\nradius = 1e-8', "radius = 1e-08", "too small for a cone"),
+    "sphere too small for floats": ('shape = "sphere"\nradius = 1e-20', "radius = 1e-20", "too small for a sphere"),
+    "capsule too small for floats": ('shape = "capsule"\nradius = 1e-300\nheight = 1e-300', "too small"),
 }
 
 
@@ -157,6 +163,27 @@ def test_a_preset_integer_past_a_float_is_refused_by_key(tmp_path):
     refused(code, stderr, "[sspr] fade_vertical")
 
 
+@pytest.mark.parametrize("nested", ["a = " + "[" * 3000 + "]" * 3000, "a = " + "{x = " * 3000 + "1" + "}" * 3000])
+@pytest.mark.parametrize("role", ["scene", "--preset", "--camera-file"])
+def test_toml_nested_past_the_parsers_recursion_is_refused(tmp_path, nested, role):
+    deep = tmp_path / "deep.toml"
+    deep.write_text(nested + "\n")
+    command = {"scene": ["render", str(deep), "--size", "32x24"],
+               "--preset": ["render", "--preset", str(deep), "--size", "32x24"],
+               "--camera-file": ["tune", "--camera-file", str(deep), "--trials", "1", "--size", "32x24"]}[role]
+    code, stderr = run_in_process([*command, "--out", str(tmp_path / "out")])
+    refused(code, stderr, "deep.toml", "nested too deeply")
+    assert not (tmp_path / "out").exists()
+
+
+def test_a_preset_with_an_unknown_table_names_the_camera_among_the_known(tmp_path):
+    preset = tmp_path / "p.toml"
+    preset.write_text("[sspr]\nrt_scale = 2\n[camra]\nfov_y = 40.0\n")
+    code, stderr = run_in_process(["render", "--preset", str(preset), "--out", str(tmp_path / "out"),
+                                   "--size", "32x24"])
+    refused(code, stderr, "'camra'", "camera")
+
+
 def test_a_text_mesh_not_in_utf8_loads(tmp_path):
     """An OBJ with a Latin-1 comment is a valid mesh: trimesh reads it with charset-normalizer."""
     (tmp_path / "cafe.obj").write_bytes("# caf\u00e9\nv -1 0 -1\nv 1 0 -1\nv 0 1 -1\nf 1 2 3\n".encode("latin-1"))
@@ -173,6 +200,23 @@ def test_a_render_removes_what_an_earlier_run_left_and_it_does_not_write(tmp_pat
     (out / "notes.txt").write_text("mine")  # not a name render writes: left alone
     assert run_in_process(["render", "--out", str(out), "--size", "48x32"])[0] == 0
     assert sorted(p.name for p in out.iterdir()) == ["final.png", "notes.txt", "reflection.png", "render.json"]
+
+
+@pytest.mark.parametrize("in_the_way", ["render.json", "buffers.npz"])
+def test_a_directory_where_an_output_goes_leaves_the_earlier_run_whole(tmp_path, in_the_way):
+    """A directory in place of a file the run writes (render.json) or would remove as stale (the
+    dump of an earlier run) is refused before anything moves: the earlier run's files stay as
+    they were, and none of this run's appears."""
+    out = tmp_path / "out"
+    assert run_in_process(["render", "--out", str(out), "--size", "48x32"])[0] == 0
+    before = {path.name: path.read_bytes() for path in out.iterdir()}
+    (out / in_the_way).unlink(missing_ok=True)
+    (out / in_the_way).mkdir()
+    code, stderr = run_in_process(["render", "hall", "--out", str(out), "--size", "32x24"])
+    refused(code, stderr, f"{in_the_way} is there and is not a file")
+    after = {path.name: path.read_bytes() for path in out.iterdir() if path.is_file()}
+    assert after == {name: data for name, data in before.items() if name != in_the_way}
+    assert not any(name.endswith(".partial") for name in os.listdir(out))
 
 
 def test_a_screenshot_path_that_cannot_be_made_names_the_screenshot_flag(tmp_path):

@@ -1,14 +1,18 @@
 """`sspr bench --quick` end to end on a tiny size: it writes every file, and the numbers in them
 are the ones the results say."""
 
+import io
 import json
 import math
+import warnings
 
+import pytest
+from matplotlib.figure import Figure
 from PIL import Image
 from support import run_sspr
 
 from sspr_gl.passes.compute import GROUP_SIZE
-from sspr_gl.tools import motion
+from sspr_gl.tools import motion, report
 from sspr_gl.tools.bench import MOTION_CONFIGS, configurations
 
 
@@ -92,3 +96,17 @@ def test_bench_refuses_an_unknown_scene_before_running(tmp_path):
     result = run_sspr("bench", "--quick", "--scenes", "nosuch", "--out", tmp_path / "bench")
     assert result.returncode == 2 and "unknown scene 'nosuch'" in result.stderr
     assert not (tmp_path / "bench").exists()
+
+
+@pytest.mark.parametrize("values, scale", [([0.0, 0.0], "linear"), ([0.0, 2.0], "log")])
+def test_a_plot_is_log_scaled_only_where_it_has_positive_values(values, scale):
+    """A run whose every time is 0 (a 1x1 frame) keeps linear axes: matplotlib warns on a log axis
+    of no positive value."""
+    figure = Figure()
+    axes = figure.subplots()
+    axes.scatter(values, values)
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        report.style_axes(axes, x_log=True, y_log=True)
+        figure.savefig(io.BytesIO(), format="png")
+    assert axes.get_xscale() == scale and axes.get_yscale() == scale

@@ -125,6 +125,8 @@ def read_toml(path: Path) -> Table:
         data = tomllib.loads(path.read_text(encoding="utf-8"))
     except tomllib.TOMLDecodeError as error:
         raise UserError(f"{path}: not valid TOML: {error}") from None
+    except RecursionError:  # tomllib parses nested arrays and tables by recursion
+        raise UserError(f"{path}: not valid TOML here: arrays or tables nested too deeply") from None
     except (OSError, UnicodeDecodeError) as error:
         raise UserError(f"{path}: cannot read: {error}") from None
     return Table(data, f"{path}")
@@ -189,10 +191,14 @@ def _read_object(table: Table, base_dir: Path) -> SceneObject:
         triangles = spec.triangles(**args)
         if triangles > primitives.MAX_TRIANGLES:
             asked = ", ".join(f"{key} = {value}" for key, value in args.items() if isinstance(value, int))
-            many = f"{triangles:.3g}" if params_module.is_finite(triangles) else "over 1e308"
+            many = f"{triangles:,}" if triangles < 10 ** 15 else "more than 10^15"
             raise UserError(f"{table.where}: {asked} makes {many} triangles; a primitive may have at "
                             f"most {primitives.MAX_TRIANGLES:,} (use a mesh file for more)")
         mesh = primitives.build(shape, args)
+        if mesh is None:
+            sizes = ", ".join(f"{key} = {value}" for key, value in args.items() if not isinstance(value, int))
+            raise UserError(f"{table.where}: {sizes} is too small for a {shape}: at float precision no "
+                            f"triangle of it is left")
     else:
         mesh = _load_mesh_file(table, base_dir)
 

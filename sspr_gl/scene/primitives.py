@@ -56,7 +56,12 @@ SHAPES = {
 }
 
 
-def build(shape: str, args: dict) -> trimesh.Trimesh:
-    """The primitive, centred on its bounds; the caller has checked `args` (see the loader)."""
-    mesh = SHAPES[shape].build(**args)
+def build(shape: str, args: dict) -> trimesh.Trimesh | None:
+    """The primitive, centred on its bounds; the caller has checked `args` (see the loader). None
+    where it is too small for float precision to keep a triangle of it (trimesh merges the
+    vertices of a cone of radius 1e-8, and divides by zero on a sphere of 1e-20)."""
+    with np.errstate(all="ignore"):  # such a primitive is refused, not warned about
+        mesh = SHAPES[shape].build(**args)
+    if len(mesh.faces) == 0 or not np.isfinite(mesh.vertices).all():
+        return None
     return mesh.apply_translation(-mesh.bounds.mean(axis=0))

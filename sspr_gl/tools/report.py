@@ -14,6 +14,7 @@ import signal
 from collections.abc import Callable, Iterable
 from pathlib import Path
 
+import numpy as np
 from matplotlib.figure import Figure
 from matplotlib.ticker import NullFormatter
 from tqdm import tqdm
@@ -88,10 +89,13 @@ def header_lines(data: dict, facts: Iterable[str] = ()) -> list[str]:
 
 def style_axes(axes, x_log: bool = False, y_log: bool = False, xlabel: str = "", ylabel: str = "",
                title: str = "") -> None:
-    if x_log:
+    """A log axis only where the plotted data have a positive value (a run where every time or
+    error is 0, as on a 1x1 frame, keeps a linear one)."""
+    x_positive, y_positive = _has_positive(axes)
+    if x_log and x_positive:
         axes.set_xscale("log")
         axes.xaxis.set_minor_formatter(NullFormatter())
-    if y_log:
+    if y_log and y_positive:
         axes.set_yscale("log")
     axes.set_xlabel(xlabel, fontsize=8)
     axes.set_ylabel(ylabel, fontsize=8)
@@ -124,3 +128,14 @@ def write_report(directory: Path, data: dict, markdown: str, figures: dict[str, 
     write_outputs(directory, outputs, owned=owned)
     if data["partial"]:
         raise Interrupted(f"{data['partial']}; wrote a partial report to {directory}")
+
+
+def _has_positive(axes) -> tuple[bool, bool]:
+    """Whether the lines and scatters drawn on `axes` have a positive x, and a positive y."""
+    points = [line.get_xydata() for line in axes.get_lines()]
+    points += [collection.get_offsets() for collection in axes.collections]
+    points = [np.asarray(xy, float).reshape(-1, 2) for xy in points if len(xy)]
+    if not points:
+        return False, False
+    xy = np.concatenate(points)
+    return bool((xy[:, 0] > 0).any()), bool((xy[:, 1] > 0).any())
