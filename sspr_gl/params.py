@@ -147,7 +147,7 @@ class Params:
         "RT's, each pixel taking a frame in proportion to how near an RT sample lies to it, so "
         "that the history gathers detail between the samples as they move over the content "
         "(temporal upsampling). Less flicker and error than a history at the RT's size, for a "
-        "pass over every pixel.", choices=SWITCH)
+        "pass over every pixel near a reflection.", choices=SWITCH)
     encoding: str = _param(
         RENDER, "choice", "seed",
         "How Project picks the source nearest the plane where several land on one texel: seed (the "

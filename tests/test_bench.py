@@ -62,10 +62,9 @@ def test_quick_bench_writes_report_results_and_plots(tmp_path):
         texels = row["rt_size"][0] * row["rt_size"][1]
         # Two half-float RGBA, two half floats of samples (at RT size: the bench upsamples no history),
         # and Resolve's motion for them: two floats.
-        # and Resolve's motion for them: two floats; and the history's tiles the temporal pass runs over.
+        # and Resolve's motion for them: two floats (the history at the RT's size runs over Shown's tiles).
         tiles = math.ceil(row["rt_size"][0] / GROUP_SIZE) * math.ceil(row["rt_size"][1] / GROUP_SIZE)
-        history = ([texels * 8] * 2 + [texels * 2] * 2 + [texels * 8] + [16 + tiles * 4]
-                   if row["settings"].get("temporal_history") else [])
+        history = [texels * 8] * 2 + [texels * 2] * 2 + [texels * 8] if row["settings"].get("temporal_history") else []
         walk_reach = [texels * 4] if layers == 2 else []  # the exact encoding's, for Pick: two half floats
         # The lists Project and Resolve run over: a 16-byte header a part, then one uint a source
         # (twice: one at an edge is listed again), two a texel; a byte a tile for the tiles Project

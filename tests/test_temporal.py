@@ -81,7 +81,7 @@ def test_a_cut_a_resize_and_a_parameter_change_drop_the_history(renderer):
 
 
 HISTORY_TARGETS = {"targets.history", "targets.blended", "targets.history_samples", "targets.blended_samples",
-                   "targets.motion", "targets.history_tiles"}
+                   "targets.motion"}
 
 
 @pytest.mark.parametrize("upsampling, history_size", [("off", (40, 23)), ("on", SIZE)])
@@ -97,8 +97,9 @@ def test_the_history_holds_memory_only_while_it_is_on_at_its_own_size(renderer, 
     assert rows["targets.history"]["bytes"] == pixels * 8  # half-float RGBA
     assert rows["targets.history_samples"]["bytes"] == pixels * 2  # one half float
     assert rows["targets.motion"]["bytes"] == 40 * 23 * 8  # at the RT's size: two floats
+    # A screen-size history lists its own tiles of 8x8 pixels; one at the RT's size runs over Shown's.
     tiles = math.ceil(history_size[0] / 8) * math.ceil(history_size[1] / 8)
-    assert rows["targets.history_tiles"]["bytes"] == 16 + tiles * 4  # the history's tiles of 8x8 pixels
+    assert rows.get("targets.screen_tiles", {}).get("bytes") == (16 + tiles * 4 if upsampling == "on" else None)
     renderer.render(SIZE, renderer.scene.params)
     assert {row["name"] for row in held_memory(renderer.method("sspr"))} == names
 
@@ -261,7 +262,8 @@ def test_the_temporal_pass_runs_near_the_reflection_and_blends_as_over_every_til
         return [renderer.render((320, 180), params, camera, dump=True)
                 for camera in motion.pan(renderer.scene.camera, 4)]
     near = frames()
-    monkeypatch.setattr(sspr, "TEMPORAL_REACH", 10 ** 6)
+    monkeypatch.setattr(sspr, "TEMPORAL_REACH", 10 ** 6)  # a screen-size history's own tiles
+    monkeypatch.setattr(sspr, "SHARED_REACH", 10 ** 6)  # the RT's, for a history at its size
     everywhere = frames()
     assert everywhere[-1].buffers["history_tiles"].all()
     tiles = near[-1].buffers["history_tiles"]

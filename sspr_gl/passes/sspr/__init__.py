@@ -1,10 +1,11 @@
 """Screen Space Planar Reflection: Clear -> Sources -> Project -> (Pick) -> Tiles -> Shown ->
-Resolve, at RT size ceil(W/s) x ceil(H/s), then Tiles -> Temporal with a history (temporal.py).
-Sources lists the RT texels whose sample reflects something, and Project and Pick run over that
-list; Tiles lists the tiles near those Project wrote into, and Shown runs over those and lists the
-texels that show a source, which Resolve runs over; the temporal pass runs over the history's
-tiles near them (compute.py's lists: the passes run only where there is work). Where the camera
-does not see the mirror, only Clear runs: nothing reflects, and what it cleared is the frame's.
+Resolve, at RT size ceil(W/s) x ceil(H/s), then Temporal with a history (temporal.py; Tiles again
+before it for a history at the screen's size). Sources lists the RT texels whose sample reflects
+something, and Project and Pick run over that list; Tiles lists the tiles near those Project wrote
+into, and Shown runs over those and lists the texels that show a source, which Resolve runs over;
+the temporal pass runs over the history's tiles near them (compute.py's lists: the passes run
+only where there is work). Where the camera does not see the mirror, only Clear runs: nothing
+reflects, and what it cleared is the frame's.
 
 Like every reflection method (see passes/__init__.py), it takes the frame's colour and depth and
 gives one texture: premultiplied RGBA in the main camera's screen space. `encoding` picks what
@@ -57,7 +58,7 @@ from .targets import (
     walk_reach,
 )
 from .temporal import History, TemporalPass, history_size
-from .tiles import SHOWN_REACH, TEMPORAL_REACH, TilesPass
+from .tiles import SHARED_REACH, SHOWN_REACH, TEMPORAL_REACH, TilesPass
 
 __all__ = ["SSPR", "SSPRTargets", "decode_exact_sources", "decode_sources", "rt_size"]
 
@@ -119,7 +120,8 @@ class SSPR:
                     self.pick.run(frame, self.targets, defines, uniforms)
             self.ctx.memory_barrier(between_passes)
             with timer.measure("sspr_tiles"):
-                self.tiles.run(self.targets, self.targets.shown_tiles, size, SHOWN_REACH)
+                self.tiles.run(self.targets, self.targets.shown_tiles, size,
+                               SHARED_REACH if layout.history == size else SHOWN_REACH)
             self.ctx.memory_barrier(AFTER_LIST)
             with timer.measure("sspr_shown"):
                 self.shown.run(self.targets, view)
@@ -135,9 +137,10 @@ class SSPR:
             return self.targets.reflection
         with timer.measure("sspr_temporal"):
             if view.sees_mirror:
-                self.tiles.run(self.targets, self.targets.history_tiles, layout.history, TEMPORAL_REACH,
-                               sampling.target_shift(size, frame.size))
-                self.ctx.memory_barrier(AFTER_LIST)
+                if layout.history != size:  # a screen-size history's own tiles
+                    self.tiles.run(self.targets, self.targets.screen_tiles, layout.history, TEMPORAL_REACH,
+                                   sampling.target_shift(size, frame.size))
+                    self.ctx.memory_barrier(AFTER_LIST)
                 self.temporal.run(frame, self.targets, params, previous, sampling)
             else:
                 self.targets.swap_history()  # Clear made the blend: nothing reflects

@@ -148,13 +148,21 @@ class SSPRTargets:
             # frame's (Resolve's, for the temporal pass): full floats, as a motion of a whole
             # screen must still land on its pixel.
             self.motion = ctx.texture(layout.size, 2, dtype="f4")
-            # The tiles of the history near what Project wrote, which the temporal pass runs over.
-            self.history_tiles = TILES_LIST.make(ctx, math.prod(tiles_size(layout.history)))
+            if layout.history != layout.size:
+                # The tiles of a screen-size history near what Project wrote, which the temporal
+                # pass runs over (one at the RT's size runs over the RT's: history_tiles).
+                self.screen_tiles = TILES_LIST.make(ctx, math.prod(tiles_size(layout.history)))
         self.rejection: moderngl.Texture | None = None  # keep_rejection()
 
     @property
     def size(self) -> tuple[int, int]:
         return self.layout.size
+
+    @property
+    def history_tiles(self) -> moderngl.Buffer:
+        """The list of the history's tiles the temporal pass runs over: a screen-size history's
+        own, or for one at the RT's size the RT's (listed with the reach both passes need: tiles.py)."""
+        return self.shown_tiles if self.layout.history == self.layout.size else self.screen_tiles
 
     def bind_projection(self):
         """Where glsl/sspr_projection.glsl looks for it."""

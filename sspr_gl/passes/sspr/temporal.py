@@ -1,12 +1,12 @@
 """SSPR temporal history (glsl/sspr_temporal.comp), when temporal_history > 0.
 
 Reads: targets.history_tiles (it runs over the pixels of the tiles listed there, those near a
-       reflection: tiles.py); Resolve's reflection of this frame and targets.motion (where each texel's shown point was
-       in the last frame's view, as Resolve found it from the texel's source; Clear's
-       MOTION_OFF_SCREEN where nothing shows, where a pixel at a reflection's outline between the
-       samples reads a neighbouring texel's instead); targets.history
-       and targets.history_samples, the last frame's blend and how many samples' worth each of
-       its pixels holds.
+       reflection: tiles.py; for a history at the RT's size the RT's own); Resolve's reflection
+       of this frame and targets.motion (where each texel's shown point was in the last frame's
+       view, as Resolve found it from the texel's source; Clear's MOTION_OFF_SCREEN where nothing
+       shows, where a pixel at a reflection's outline between the samples reads a neighbouring
+       texel's instead); targets.history and targets.history_samples, the last frame's blend and
+       how many samples' worth each of its pixels holds.
 Writes: targets.blended (half-float RGBA) and targets.blended_samples: this frame's reflection
         blended with the last one's, reprojected through the mirror and clamped to this frame's
         neighbourhood; where the viewer shows it, targets.rejection (how much of the history the

@@ -26,6 +26,10 @@ from .targets import TILES_LIST, SSPRTargets, tiles_size
 # neighbours (its box, the bilinear read, the outline's motion).
 SHOWN_REACH = HOLE_MARCH
 TEMPORAL_REACH = HOLE_MARCH + 1
+# A history at the RT's size runs over the RT's tiles, listed once with the reach both passes
+# need: the temporal pass's and a texel more, as the jitter moves the history's grid by less than
+# a texel against the RT's.
+SHARED_REACH = max(SHOWN_REACH, TEMPORAL_REACH + 1)
 
 
 class TilesPass:
