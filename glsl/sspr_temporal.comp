@@ -46,6 +46,7 @@ uniform float sample_spread;
 uniform vec2 target_shift;           // sspr_mirror.glsl's: how far the RT's grid is moved
 #include "sspr_motion.glsl"
 #include "sspr_tiles.glsl"
+#include "sspr_grid.glsl"
 const float LEAST_NEARNESS = 1e-3;  // so that a pixel's weights never all vanish
 // ON_SAMPLES (temporal.py): the history is at the RT's size and its grid unmoved, so that every
 // pixel lies on its texel's sample. A software rasterizer pays for each read, so the pass then
@@ -89,9 +90,8 @@ void main() {
     // Where the pixel's centre lies on the RT's texel grid, moved with the frame's samples
     // (sspr_mirror.glsl's target_shift), the texel nearest it and how far, in screen pixels, that
     // texel's centre is.
-    vec2 scale = vec2(history_size) / vec2(rt_size);
-    vec2 on_grid = (vec2(pixel) + 0.5) / scale - target_shift;
-    ivec2 texel = clamp(ivec2(floor(on_grid)), ivec2(0), rt_size - 1);
+    vec2 on_grid = on_rt_grid(pixel, history_size, rt_size, target_shift);
+    ivec2 texel = rt_texel_at(on_grid, rt_size);
     vec2 from_sample = (on_grid - (vec2(texel) + 0.5)) * vec2(full_size) / vec2(rt_size);
     // This frame at the pixel: the RT read bilinearly there (a pixel on a texel's centre reads
     // that texel alone).

@@ -18,12 +18,11 @@ uniform ivec2 rt_size;
 uniform ivec2 grid_size;      // the grid whose tiles are listed: the RT's, or the history's
 uniform vec2 target_shift;    // sspr_mirror.glsl's: how far the RT's grid is moved (0 for the RT's own)
 uniform int reach;            // in RT texels around those under the tile
+#include "sspr_grid.glsl"
 
-// The RT texel under a texel of the grid, as sspr_temporal.comp finds it (monotonic in the texel,
-// so a tile's texels lie between its first's and its last's).
+// The RT texel under a texel of the grid, as the temporal pass finds it.
 ivec2 rt_texel(ivec2 texel) {
-    vec2 scale = vec2(grid_size) / vec2(rt_size);
-    return clamp(ivec2(floor((vec2(texel) + 0.5) / scale - target_shift)), ivec2(0), rt_size - 1);
+    return rt_texel_at(on_rt_grid(texel, grid_size, rt_size, target_shift), rt_size);
 }
 
 void main() {

@@ -23,11 +23,11 @@ that storage: SHADER_IMAGE_ACCESS for the image, SHADER_STORAGE for the buffer. 
 SHADER_IMAGE_ACCESS orders Project's image stores of its written tiles before the Tiles passes'
 loads. After Resolve, the floor pass samples the reflection (TEXTURE_FETCH), and a dump's
 read-back and the next frame's clears and list writes must see this frame's shader writes
-(TEXTURE_UPDATE, BUFFER_UPDATE). The temporal pass samples Resolve's image writes, the reflection and the motion
-(TEXTURE_FETCH, the same barrier); the floor pass and the next frame's temporal pass sample its
-image writes (TEXTURE_FETCH again), and before it writes, the texture it writes must be done
-with as the last frame's history (SHADER_IMAGE_ACCESS, which also orders earlier reads before
-later image stores). After it the same bit orders its reads of the motion before the next
+(TEXTURE_UPDATE, BUFFER_UPDATE). The temporal pass samples Resolve's image writes, the reflection
+and the motion (TEXTURE_FETCH, the same barrier); the floor pass and the next frame's temporal
+pass sample its image writes (TEXTURE_FETCH again), and before it writes, the texture it writes
+must be done with as the last frame's history (SHADER_IMAGE_ACCESS, which also orders earlier
+reads before later image stores). After it the same bit orders its reads of the motion before the next
 frame's Resolve stores there. The scene pass draws colour and depth through a framebuffer before
 the passes sample them; GL orders framebuffer writes before later texture fetches, so that needs
 no barrier.
@@ -120,6 +120,7 @@ class SSPR:
                     self.pick.run(frame, self.targets, defines, uniforms)
             self.ctx.memory_barrier(between_passes)
             with timer.measure("sspr_tiles"):
+                # A history at the RT's size runs over these tiles too (tiles.py).
                 self.tiles.run(self.targets, self.targets.shown_tiles, size,
                                SHARED_REACH if layout.history == size else SHOWN_REACH)
             self.ctx.memory_barrier(AFTER_LIST)
@@ -137,7 +138,7 @@ class SSPR:
             return self.targets.reflection
         with timer.measure("sspr_temporal"):
             if view.sees_mirror:
-                if layout.history != size:  # a screen-size history's own tiles
+                if layout.screen_history:  # its own tiles
                     self.tiles.run(self.targets, self.targets.screen_tiles, layout.history, TEMPORAL_REACH,
                                    sampling.target_shift(size, frame.size))
                     self.ctx.memory_barrier(AFTER_LIST)

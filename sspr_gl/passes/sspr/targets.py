@@ -60,6 +60,12 @@ class Layout:
         """What a shader that reads the projection buffer (glsl/sspr_projection.glsl) is compiled for."""
         return {"ENCODING_EXACT": int(self.encoding == "exact"), "PROJECTION_SSBO": int(self.storage == "ssbo")}
 
+    @property
+    def screen_history(self) -> bool:
+        """Whether a history is kept apart from the RT's grid (at the screen's size), with tiles of
+        its own for the temporal pass; one at the RT's size runs over the RT's (tiles.py)."""
+        return self.history is not None and self.history != self.size
+
     def sample_defines(self) -> dict[str, int]:
         """What a shader that reads the sources' samples (glsl/screen.glsl) is compiled for."""
         return {"SAMPLE_STRIDE": self.sample_stride}
@@ -110,6 +116,15 @@ def decode_exact_sources(records: np.ndarray) -> np.ndarray:
     return _sources(records, records & 0xFFFF, records >> 16)
 
 
+def _listed_mask(packed: np.ndarray, size: tuple[int, int]) -> np.ndarray:
+    """Bool (h, w) of `size`: true at each texel (or tile) a list holds, packed as the exact
+    encoding packs a source."""
+    mask = np.zeros((size[1], size[0]), bool)
+    x, y = decode_exact_sources(packed).T
+    mask[y, x] = True
+    return mask
+
+
 def _sources(values: np.ndarray, x: np.ndarray, y: np.ndarray) -> np.ndarray:
     source = np.stack([x, y], axis=-1).astype(np.int32)
     source[values == EMPTY_HASH] = -1
@@ -148,7 +163,7 @@ class SSPRTargets:
             # frame's (Resolve's, for the temporal pass): full floats, as a motion of a whole
             # screen must still land on its pixel.
             self.motion = ctx.texture(layout.size, 2, dtype="f4")
-            if layout.history != layout.size:
+            if layout.screen_history:
                 # The tiles of a screen-size history near what Project wrote, which the temporal
                 # pass runs over (one at the RT's size runs over the RT's: history_tiles).
                 self.screen_tiles = TILES_LIST.make(ctx, math.prod(tiles_size(layout.history)))
@@ -162,7 +177,7 @@ class SSPRTargets:
     def history_tiles(self) -> moderngl.Buffer:
         """The list of the history's tiles the temporal pass runs over: a screen-size history's
         own, or for one at the RT's size the RT's (listed with the reach both passes need: tiles.py)."""
-        return self.shown_tiles if self.layout.history == self.layout.size else self.screen_tiles
+        return self.screen_tiles if self.layout.screen_history else self.shown_tiles
 
     def bind_projection(self):
         """Where glsl/sspr_projection.glsl looks for it."""
@@ -184,11 +199,8 @@ class SSPRTargets:
         temporal pass ran over, with their headers."""
         width, height = self.layout.size
         sources = SOURCES_LIST.read(self.sources)
-        listed = {}
-        for name, (_, entries) in zip(("listed_source", "edge_source"), sources, strict=True):
-            x, y = decode_exact_sources(entries[:, 0]).T  # packed as the exact encoding packs a source
-            listed[name] = np.zeros((height, width), bool)
-            listed[name][y, x] = True
+        listed = {name: _listed_mask(entries[:, 0], self.layout.size)
+                  for name, (_, entries) in zip(("listed_source", "edge_source"), sources, strict=True)}
         [(shown_header, shown)] = SHOWN_LIST.read(self.shown)
         x, y = decode_exact_sources(shown[:, 0]).T
         shown_source = np.full((height, width, 2), -1, np.int32)
@@ -198,10 +210,7 @@ class SSPRTargets:
             tiles["history"] = (self.history_tiles, self.layout.history)
         for name, (buffer, grid) in tiles.items():
             [(header, entries)] = TILES_LIST.read(buffer)
-            columns, rows = tiles_size(grid)
-            listed[f"{name}_tiles"] = np.zeros((rows, columns), bool)
-            x, y = decode_exact_sources(entries[:, 0]).T
-            listed[f"{name}_tiles"][y, x] = True
+            listed[f"{name}_tiles"] = _listed_mask(entries[:, 0], tiles_size(grid))
             listed[f"{name}_tiles_header"] = header
         return {"sources_header": np.stack([header for header, _ in sources]), **listed,
                 "shown_header": shown_header, "shown_source": shown_source}
