@@ -33,17 +33,29 @@ uint entry_start(int part, uint index) {
     return (part == 0 ? index : capacity - 1u - index) * uint(LIST_ENTRY_UINTS);
 }
 
-// Where a new entry of `part` goes. The order of the entries is the order the atomics ran in.
-uint list_append(int part) {
-    uint index = atomicAdd(headers[4 * part + 3], 1u);
-    // One more group for each LIST_GROUP_ENTRIES entries, and one more row for each
-    // LIST_ROW_GROUPS groups: the first entry of each counts it.
-    if (index % uint(LIST_GROUP_ENTRIES) == 0u) {
-        uint group = index / uint(LIST_GROUP_ENTRIES);
-        if (group < uint(LIST_ROW_GROUPS)) atomicAdd(headers[4 * part], 1u);
-        if (group % uint(LIST_ROW_GROUPS) == 0u) atomicAdd(headers[4 * part + 1], 1u);
+// Room for `count` new entries of `part`, taken with one atomic (each atomic on the one counter
+// costs a software rasterizer a locked operation, lane by lane): the index of the first, whose
+// place is entry_start(part, index), the others' at the indices after it. The order of the
+// entries is the order the atomics ran in.
+uint list_append_many(int part, uint count) {
+    uint index = atomicAdd(headers[4 * part + 3], count);
+    // The groups these entries begin (one for each LIST_GROUP_ENTRIES entries), and the rows those
+    // begin (one for each LIST_ROW_GROUPS groups): the counts before and after them, rounded up.
+    uint group_entries = uint(LIST_GROUP_ENTRIES), row_groups = uint(LIST_ROW_GROUPS);
+    uint groups_before = (index + group_entries - 1u) / group_entries;
+    uint groups_after = (index + count + group_entries - 1u) / group_entries;
+    if (groups_after > groups_before) {
+        uint first_row_added = min(groups_after, row_groups) - min(groups_before, row_groups);
+        if (first_row_added > 0u) atomicAdd(headers[4 * part], first_row_added);
+        uint rows_added = (groups_after + row_groups - 1u) / row_groups - (groups_before + row_groups - 1u) / row_groups;
+        if (rows_added > 0u) atomicAdd(headers[4 * part + 1], rows_added);
     }
-    return entry_start(part, index);
+    return index;
+}
+
+// Where a new entry of `part` goes.
+uint list_append(int part) {
+    return entry_start(part, list_append_many(part, 1u));
 }
 
 // Where the entry this invocation of the dispatch over `list_part` takes starts; false past the

@@ -58,6 +58,15 @@ uniform float camera_forward_y;
 uniform float lr_stretch_threshold;
 uniform float lr_stretch_intensity;
 uniform float min_height_per_distance;  // sources lower than this times their view depth are on the plane
+// A point's height above the plane times its relative w (relative_w_from_ndc . the point, positive
+// in front of the camera and inversely proportional to its view depth): a linear form of its
+// homogeneous NDC, composed in double precision (view.py), so that whether a point stands off the
+// plane takes one dot product and no division.
+uniform vec4 height_w_from_ndc;
+// The NDC range a source's image may lie in for its quadrilateral to reach the target: MAX_IMAGE_STEP
+// target texels past its edges, on the target's grid (target_shift included; project.py).
+uniform vec2 image_ndc_low;
+uniform vec2 image_ndc_high;
 // How far the target's texel grid is moved from the RT's, in target texels: a jittered frame of a
 // temporal history moves it with its samples (temporal.py), so that each texel shows the point
 // its sources sampled; 0 otherwise.
@@ -68,9 +77,7 @@ uniform vec2 target_shift;
 // differ by at most max_depth_step, relative (project.py: a surface turned up to about 86 degrees
 // from the view steps less between neighbours; an occluder and what it hides, more) ...
 uniform float max_depth_step;
-// ... and their images land at most this many texels apart: a larger quadrilateral is a surface
-// seen so edge-on that one source says nothing about the texels between.
-const float MAX_IMAGE_STEP = 12.0;
+// ... and their images land at most MAX_IMAGE_STEP texels apart (a define: project.py).
 // The most target texels a source's quadrilateral may span on each axis.
 const int MAX_COVER = 16;
 // How far a side the surface does not continue past reaches, in steps from the source's image
@@ -97,10 +104,10 @@ float height_above_plane(vec4 ndc_point) {
     return dot(relative_y_from_ndc, ndc_point) / dot(relative_w_from_ndc, ndc_point) + camera_height;
 }
 
-// Whether a point `height` above the plane stands off it: higher than min_height_per_distance of
-// its view depth (project.py: lower, it could only reflect onto itself).
-bool off_the_plane(vec4 ndc_point, float height) {
-    return height > min_height_per_distance / dot(relative_w_from_ndc, ndc_point);
+// Whether a point stands off the plane: higher than min_height_per_distance of its view depth
+// (project.py: lower, it could only reflect onto itself).
+bool off_the_plane(vec4 ndc_point) {
+    return dot(height_w_from_ndc, ndc_point) > min_height_per_distance;
 }
 
 // A neighbour's image: (target x, target y, depth, 1) where it is geometry with an image in front
@@ -274,7 +281,7 @@ vec2 silhouette_reach(ivec2 source, ivec2 across, ivec2 along, float depth, ivec
 bool hides_reflecting(vec4 self, vec4 neighbour, vec2 ndc_xy) {
     if (neighbour.w < 0.5 || neighbour.z >= self.z) return false;  // reversed-Z: farther is smaller
     vec4 ndc_point = vec4(ndc_xy, neighbour.z, 1.0);
-    return off_the_plane(ndc_point, height_above_plane(ndc_point));
+    return off_the_plane(ndc_point);
 }
 #endif
 
@@ -310,28 +317,45 @@ bool keep_facing_part(inout vec2 c0, inout vec2 c1, inout vec2 c2, inout vec2 c3
     return true;
 }
 
-// Where a source's own sample's mirror image lands (in target texels), its homogeneous NDC point
-// and its height above the plane: false where it reflects nothing (background, at or under the
-// plane, an image behind the mirror's eye, or one too far off the screen for its quadrilateral to
-// reach it). The list of sources Project runs over holds the RT texels where this is true
-// (glsl/sspr_sources.comp).
-bool source_image(ivec2 source, ivec2 rt_size, ivec2 full_size, out vec4 ndc_point, out float height,
-                  out vec2 centre) {
+// Whether the point a source samples reflects something: it stands off the plane (at or under it
+// no mirror shows it; a hair above it, a small fraction of a texel's footprint there, it is
+// geometry lying in the plane, lifted by depth error, and would only reflect onto itself), and its
+// mirror image (clip coordinates `image`) lies in front of the mirror's eye and near the target:
+// no corner lies farther from the image than the neighbours' images do (at most MAX_IMAGE_STEP
+// apart), so an image farther off covers nothing. The image is taken before the LR stretch, which
+// only pushes images outward (mirror_footprint's last test takes the stretched quadrilateral).
+// Linear tests only: the Sources pass runs this at every RT texel that samples geometry.
+bool reflects(vec4 ndc_point, vec4 image) {
+    return off_the_plane(ndc_point) && image.w > 0.0 && all(greaterThanEqual(image.xy, image_ndc_low * image.w))
+        && all(lessThanEqual(image.xy, image_ndc_high * image.w));
+}
+
+// The homogeneous NDC point a source samples (glsl/screen.glsl's sampled_texel), and its mirror
+// image's clip coordinates: false over the background.
+bool source_point(ivec2 source, ivec2 rt_size, ivec2 full_size, out vec4 ndc_point, out vec4 image) {
     ivec2 mid = sampled_texel(source, rt_size, full_size);
     float depth = texelFetch(scene_depth, mid, 0).r;
-    if (is_background(depth)) return false;
     ndc_point = vec4((vec2(mid) + 0.5) / vec2(full_size) * 2.0 - 1.0, depth, 1.0);
+    image = mirror_clip_from_ndc * ndc_point;
+    return !is_background(depth);
+}
+
+// Whether a source reflects something (reflects()): the test the list of sources Project runs
+// over is made by (glsl/sspr_sources.comp).
+bool source_reflects(ivec2 source, ivec2 rt_size, ivec2 full_size) {
+    vec4 ndc_point, image;
+    return source_point(source, rt_size, full_size, ndc_point, image) && reflects(ndc_point, image);
+}
+
+// Where a source's own sample's mirror image lands (in target texels), its homogeneous NDC point
+// and its height above the plane; false where it reflects nothing (source_reflects).
+bool source_image(ivec2 source, ivec2 rt_size, ivec2 full_size, out vec4 ndc_point, out float height,
+                  out vec2 centre) {
+    vec4 image;
+    if (!source_point(source, rt_size, full_size, ndc_point, image) || !reflects(ndc_point, image)) return false;
     height = height_above_plane(ndc_point);
-    // At or under the plane no mirror shows it; a hair above it (a small fraction of a texel's
-    // footprint there: geometry lying in the plane, lifted by depth error), it would only
-    // reflect onto itself (project.py).
-    if (!off_the_plane(ndc_point, height)) return false;
-    vec4 clip = mirror_clip_from_ndc * ndc_point;
-    if (clip.w <= 0.0) return false;
-    centre = stretched_target(clip, height, rt_size);
-    // No corner lies farther from the image than the neighbours' images do (at most MAX_IMAGE_STEP
-    // apart): an image farther off the screen covers nothing on it.
-    return all(greaterThanEqual(centre, vec2(-MAX_IMAGE_STEP))) && all(lessThanEqual(centre, vec2(rt_size) + MAX_IMAGE_STEP));
+    centre = stretched_target(image, height, rt_size);
+    return true;
 }
 
 // DEFER_EDGES: compiled with it, mirror_footprint places only the corners a surface runs through,

@@ -7,8 +7,9 @@
 #include "indirect_list.glsl"
 #include "sspr_hash.glsl"
 
-void list_shown(ivec2 texel, ivec2 source) {
-    uint first = list_append(0);
+// Where the texel and the source of an entry go; `index` from list_append_many.
+void store_shown(uint index, ivec2 texel, ivec2 source) {
+    uint first = entry_start(0, index);
     listed[first] = encode_source(texel);
     listed[first + 1u] = encode_source(source);
 }

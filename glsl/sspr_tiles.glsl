@@ -11,10 +11,20 @@ layout(std430, binding = STORAGE_TILES) readonly buffer Tiles {
     uint tiles[];
 };
 
-// The texel of the listed tile this invocation takes; false in the spare groups of the last row.
-bool listed_texel(out ivec2 texel) {
+// The first texel of the listed tile this work group takes; false in the spare groups of the last
+// row.
+bool listed_tile(out ivec2 origin) {
     uint tile = list_group();
     bool listed_here = tile < tiles_header[3];
-    texel = decode_source(listed_here ? tiles[tile] : 0u) * GROUP_SIZE + ivec2(gl_LocalInvocationID.xy);
+    origin = decode_source(listed_here ? tiles[tile] : 0u) * GROUP_SIZE;
+    return listed_here;
+}
+
+// The texel of the listed tile this invocation takes, where a work group is the tile's
+// GROUP_SIZE x GROUP_SIZE texels; false in the spare groups of the last row.
+bool listed_texel(out ivec2 texel) {
+    ivec2 origin;
+    bool listed_here = listed_tile(origin);
+    texel = origin + ivec2(gl_LocalInvocationID.xy);
     return listed_here;
 }

@@ -46,7 +46,8 @@ class FrameView:
         """Refuse a view whose GPU matrices float32 cannot hold (a near plane or field of view so
         small, or a world so far out, that an entry overflows), before any pass uploads one."""
         uploaded = {"the projection": self.clip_from_eye, "the mirror": self.mirror_clip_from_ndc,
-                    "the unprojection": self.relative_from_clip, "the plane": np.array([self.plane_y])}
+                    "the unprojection": self.relative_from_clip, "the plane": np.array([self.plane_y]),
+                    "the height's form": self.height_w_from_ndc}
         for what, matrix in uploaded.items():
             if not np.all(np.isfinite(matrix)) or np.abs(matrix).max() > FLOAT32_MAX:
                 raise UserError(f"camera: {what} of this view does not fit in float32 (camera {self.camera}, "
@@ -88,6 +89,13 @@ class FrameView:
         step[:3, 3] = np.subtract(self.camera.position, previous.camera.position)
         plane = previous.plane_y - float(self.camera.position[1])
         return previous.clip_from_relative @ step @ mirror_matrix(plane) @ self.relative_from_clip
+
+    @cached_property
+    def height_w_from_ndc(self) -> np.ndarray:
+        """Homogeneous NDC of a point -> its height above the plane times its relative w (row w
+        of relative_from_clip, positive in front of the camera): a linear form, so that the GPU
+        tests a point's height without a division, and composed here in double precision."""
+        return self.relative_from_clip[1] + self.camera_height * self.relative_from_clip[3]
 
     @property
     def camera_height(self) -> float:

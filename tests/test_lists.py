@@ -17,13 +17,12 @@ from sspr_gl.frame import Renderer
 from sspr_gl.params import ENCODINGS
 from sspr_gl.passes import compute
 from sspr_gl.passes.compute import LIST_GROUP_SIZE, LIST_ROW_GROUPS
-from sspr_gl.passes.sspr.project import SELF_REFLECTION_FOOTPRINTS
+from sspr_gl.passes.sspr.project import MAX_IMAGE_STEP, SELF_REFLECTION_FOOTPRINTS
 from sspr_gl.passes.sspr.shown import HOLE_MARCH
 from sspr_gl.passes.sspr.targets import EMPTY_HASH, Layout, _check_fits
 from sspr_gl.passes.sspr.tiles import SHOWN_REACH
 from sspr_gl.scene import load_scene
 
-MAX_IMAGE_STEP = 12.0  # glsl/sspr_mirror.glsl's: an image farther off the RT covers nothing on it
 # A rug a millimetre thick before the box: geometry in the plane for the SSPR (its top is well under
 # SELF_REFLECTION_FOOTPRINTS footprints high), which must not be listed.
 RUG = """

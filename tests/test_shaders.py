@@ -9,8 +9,11 @@ import pytest
 
 from sspr_gl import resources
 from sspr_gl.gl import shaders
-from sspr_gl.params import ENCODINGS, PROJECTION_BUFFERS
+from sspr_gl.params import ENCODINGS, PROJECTION_BUFFERS, Params
 from sspr_gl.passes.compute import work_group_defines
+from sspr_gl.passes.sspr.project import mirror_defines
+from sspr_gl.passes.sspr.shown import shown_defines
+from sspr_gl.passes.sspr.sources import SOURCES_PER_INVOCATION
 from sspr_gl.passes.sspr.targets import Layout
 
 DATA = Path(__file__).parent / "data"
@@ -34,7 +37,9 @@ SSPR_VARIANTS = [Layout((1, 1), encoding, storage, stride).defines()
 @pytest.mark.parametrize("sspr_variant", SSPR_VARIANTS, ids=lambda defines: ",".join(map(str, defines.values())))
 def test_every_shader_file_compiles(ctx, sspr_variant):
     glsl = resources.glsl_dir()
-    variant = {**work_group_defines(), **sspr_variant}  # the shaders that do not read them ignore them
+    # What the passes compile with (the shaders that do not read them ignore them).
+    variant = {**work_group_defines(), **sspr_variant, **mirror_defines(Params()),
+               "SOURCES_PER_INVOCATION": SOURCES_PER_INVOCATION, **shown_defines()}
     for path in sorted(glsl.glob("*.comp")):
         shaders.compute_shader(ctx, path.name, variant).release()
     for fragment in sorted(glsl.glob("*.frag")):

@@ -11,6 +11,7 @@ Writes: layer 0 of targets.projection, by atomic min of each source's key into t
 from typing import NamedTuple
 
 import moderngl
+import numpy as np
 
 from ...gl.bindings import ImageUnit, TextureUnit
 from ...gl.context import upload_matrix
@@ -35,16 +36,31 @@ SELF_REFLECTION_FOOTPRINTS = 0.05
 # tan(angle from facing the camera) footprints per texel, so 16 admit surfaces turned up to 86
 # degrees away, and an occluder stands a great many footprints in front of what it hides.
 CONTINUITY_FOOTPRINTS = 16.0
+# ... and when their images land at most this many target texels apart: a larger quadrilateral is
+# a surface seen so edge-on that one source says nothing about the texels between. So no corner
+# lies farther from a source's image than this, and an image farther off the target covers nothing
+# on it (image_ndc_range).
+MAX_IMAGE_STEP = 12.0
 
 
-def mirror_defines(params: Params) -> dict[str, int]:
+def mirror_defines(params: Params) -> dict[str, object]:
     """What glsl/sspr_mirror.glsl is compiled for: Project and Pick the same."""
-    return {"SILHOUETTE_SEARCH": int(params.silhouette_search > 0)}
+    return {"SILHOUETTE_SEARCH": int(params.silhouette_search > 0), "MAX_IMAGE_STEP": MAX_IMAGE_STEP}
+
+
+def image_ndc_range(rt_size: tuple[int, int], target_shift) -> dict:
+    """The NDC range a source's mirror image may lie in and still reach the target
+    (glsl/sspr_mirror.glsl's reflects): MAX_IMAGE_STEP target texels past each edge of its grid,
+    which target_shift moves (target texel = (ndc / 2 + 1 / 2) * rt_size - target_shift)."""
+    size, shift = np.asarray(rt_size, float), np.asarray(target_shift, float)
+    return {"image_ndc_low": tuple((shift - MAX_IMAGE_STEP) / size * 2.0 - 1.0),
+            "image_ndc_high": tuple((size + MAX_IMAGE_STEP + shift) / size * 2.0 - 1.0)}
 
 
 def mirror_uniforms(view: FrameView, params: Params, layout: Layout, sampling: Sampling = CENTRES) -> dict:
     """What glsl/sspr_mirror.glsl reads: Project and Pick set the same."""
     rt_size = layout.size
+    target_shift = sampling.target_shift(rt_size, view.size)
     footprint_per_distance = 2.0 / (view.clip_from_eye[1, 1] * rt_size[1])  # clip_from_eye[1, 1] = 1 / tan(fov / 2)
     return {
         "mirror_clip_from_ndc": upload_matrix(view.mirror_clip_from_ndc),
@@ -55,9 +71,11 @@ def mirror_uniforms(view: FrameView, params: Params, layout: Layout, sampling: S
         "lr_stretch_threshold": params.lr_stretch_threshold,
         "lr_stretch_intensity": params.lr_stretch_intensity,
         "min_height_per_distance": SELF_REFLECTION_FOOTPRINTS * footprint_per_distance,
+        "height_w_from_ndc": tuple(view.height_w_from_ndc),
+        **image_ndc_range(rt_size, target_shift),
         "max_depth_step": CONTINUITY_FOOTPRINTS * footprint_per_distance,
         **layout.sampling_uniforms(sampling.offset),
-        "target_shift": sampling.target_shift(rt_size, view.size),
+        "target_shift": target_shift,
         **({"silhouette_search": params.silhouette_search} if params.silhouette_search > 0 else {}),
     }
 

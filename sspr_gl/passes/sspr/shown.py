@@ -15,6 +15,7 @@ import moderngl
 
 from ...gl.uniforms import set_uniforms
 from ...view import FrameView
+from .. import compute
 from ..compute import ShaderVariants
 from .targets import SHOWN_LIST, TILES_LIST, SSPRTargets
 
@@ -22,6 +23,9 @@ from .targets import SHOWN_LIST, TILES_LIST, SSPRTargets
 # coarser than the screen leaves between an object and its reflection; the gap to the ceiling and
 # the holes came out the same with four (docs/design.md).
 HOLE_MARCH = 2
+# How many texels of a column of its tile one invocation finds the winners of and lists with one
+# atomic (glsl/sspr_shown.comp; a divisor of compute.GROUP_SIZE): 4, as in Sources (sources.py).
+SHOWN_TEXELS_PER_INVOCATION = 4
 
 
 def winner_uniforms(view: FrameView) -> dict:
@@ -29,12 +33,19 @@ def winner_uniforms(view: FrameView) -> dict:
     return {"down_clip": tuple(view.clip_from_world @ (0.0, -1.0, 0.0, 0.0)), "hole_march": HOLE_MARCH}
 
 
+def shown_defines() -> dict[str, int]:
+    """What glsl/sspr_shown.comp is compiled for besides the projection's layout: a work group is
+    a tile, SHOWN_TEXELS_PER_INVOCATION texels to an invocation."""
+    return {"SHOWN_TEXELS_PER_INVOCATION": SHOWN_TEXELS_PER_INVOCATION,
+            "SHOWN_INVOCATION_ROWS": compute.GROUP_SIZE // SHOWN_TEXELS_PER_INVOCATION}
+
+
 class ShownPass:
     def __init__(self, ctx: moderngl.Context):
         self.shaders = ShaderVariants(ctx, "sspr_shown.comp")
 
     def run(self, targets: SSPRTargets, view: FrameView):
-        shader = self.shaders(targets.layout.projection_defines())
+        shader = self.shaders({**targets.layout.projection_defines(), **shown_defines()})
         set_uniforms(shader, {"rt_size": targets.size, **winner_uniforms(view)})
         targets.bind_projection()
         SHOWN_LIST.empty(targets.shown)
