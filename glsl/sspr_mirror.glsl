@@ -54,9 +54,17 @@ uniform mat4 mirror_clip_from_ndc;  // clip_from_relative @ mirror @ relative_fr
 uniform vec4 relative_y_from_ndc;   // row y of relative_from_clip
 uniform vec4 relative_w_from_ndc;   // row w of it
 uniform float camera_height;        // camera y - plane y, > 0 (Project does not run otherwise)
+// LR_STRETCH (project.py): 1 where the LR stretch is on (lr_stretch_intensity > 0), 0 (or not
+// defined: Sources places no image) compiles it out: the stretch is off by default, and its
+// uniform branches cost Project a few per cent on llvmpipe all the same.
+#ifndef LR_STRETCH
+#define LR_STRETCH 0
+#endif
+#if LR_STRETCH
 uniform float camera_forward_y;
 uniform float lr_stretch_threshold;
 uniform float lr_stretch_intensity;
+#endif
 uniform float min_height_per_distance;  // sources lower than this times their view depth are on the plane
 // A point's height above the plane times its relative w (relative_w_from_ndc . the point, positive
 // in front of the camera and inversely proportional to its view depth): a linear form of its
@@ -93,10 +101,10 @@ vec2 stretched_target(vec4 clip, float height, ivec2 rt_size) {
     // Screen LR stretch (after the Unity URP SSPR): perspective leaves the reflection narrower
     // than the screen near the left and right edges; push it outwards there, more for sources
     // high above the plane and for a camera looking down.
-    if (lr_stretch_intensity > 0.0) {
-        float beyond_threshold = clamp(abs(ndc.x) - lr_stretch_threshold, 0.0, 1.0);
-        ndc.x *= 1.0 + max(height, 0.0) * max(-camera_forward_y, 0.0) * beyond_threshold * lr_stretch_intensity;
-    }
+#if LR_STRETCH
+    float beyond_threshold = clamp(abs(ndc.x) - lr_stretch_threshold, 0.0, 1.0);
+    ndc.x *= 1.0 + max(height, 0.0) * max(-camera_forward_y, 0.0) * beyond_threshold * lr_stretch_intensity;
+#endif
     return (ndc * 0.5 + 0.5) * vec2(rt_size) - target_shift;
 }
 
@@ -119,7 +127,11 @@ vec4 neighbour_image(vec4 column, vec4 row, float ndc_x, float ndc_y, float fetc
     vec4 clip = column + row + mirror_clip_from_ndc[2] * depth;
     if (clip.w <= 0.0) return vec4(0.0, 0.0, depth, 0.0);
     // The LR stretch needs the neighbour's own height; without it the height is not needed.
-    float height = lr_stretch_intensity > 0.0 ? height_above_plane(vec4(ndc_x, ndc_y, depth, 1.0)) : 0.0;
+#if LR_STRETCH
+    float height = height_above_plane(vec4(ndc_x, ndc_y, depth, 1.0));
+#else
+    const float height = 0.0;
+#endif
     return vec4(stretched_target(clip, height, rt_size), depth, 1.0);
 }
 

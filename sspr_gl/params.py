@@ -184,6 +184,11 @@ class Params:
     def to_json(self) -> dict:
         return {name: getattr(self, name) for name in SPECS}
 
+    @property
+    def lr_stretches(self) -> bool:
+        """Whether the LR stretch moves any reflection (its intensity above 0)."""
+        return self.lr_stretch_intensity > 0.0
+
     def noise_texture_path(self, where: str = "noise_texture") -> Path:
         """The image file `noise_texture` names, its header checked (textures.py); `where` names
         what set it, for the message."""

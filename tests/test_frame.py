@@ -22,7 +22,7 @@ def test_frames_make_no_gpu_objects(ctx, creations):
     renderer.draw((64, 48), params)
     creations.clear()
     renderer.draw((64, 48), params)
-    renderer.draw((64, 48), params.replace(fade_vertical=0.5, lr_stretch_intensity=1.0))
+    renderer.draw((64, 48), params.replace(fade_vertical=0.5, follow_offset=0.1))
     assert creations == []
 
     # The SSPR's projection, reflection, written tiles and three lists at the new RT size, and
@@ -44,6 +44,8 @@ def test_frames_make_no_gpu_objects(ctx, creations):
     # lists, the walk's reach Project keeps for Pick, the reflection, the written tiles, two layers
     ({"encoding": "exact"}, ["buffer"] * 3 + ["compute_shader"] * 5 + ["texture"] * 3 + ["texture_array"]),
     ({"projection_buffer": "ssbo"}, ["buffer"] * 4 + ["compute_shader"] * 3 + ["texture"] * 2),
+    # Project's two dispatches with the LR stretch compiled in (it is off by default)
+    ({"lr_stretch_intensity": 1.0}, ["compute_shader"] * 2),
 ])
 def test_an_sspr_variant_compiles_and_allocates_once(ctx, creations, change, made):
     """Its shaders once, its layout of the projection buffer (and only that) when it is chosen."""

@@ -45,7 +45,8 @@ MAX_IMAGE_STEP = 12.0
 
 def mirror_defines(params: Params) -> dict[str, object]:
     """What glsl/sspr_mirror.glsl is compiled for: Project and Pick the same."""
-    return {"SILHOUETTE_SEARCH": int(params.silhouette_search > 0), "MAX_IMAGE_STEP": MAX_IMAGE_STEP}
+    return {"SILHOUETTE_SEARCH": int(params.silhouette_search > 0), "MAX_IMAGE_STEP": MAX_IMAGE_STEP,
+            "LR_STRETCH": int(params.lr_stretches)}
 
 
 def image_ndc_range(rt_size: tuple[int, int], target_shift) -> dict:
@@ -67,9 +68,8 @@ def mirror_uniforms(view: FrameView, params: Params, layout: Layout, sampling: S
         "relative_y_from_ndc": tuple(view.relative_from_clip[1]),
         "relative_w_from_ndc": tuple(view.relative_from_clip[3]),
         "camera_height": view.camera_height,
-        "camera_forward_y": view.camera.forward[1],
-        "lr_stretch_threshold": params.lr_stretch_threshold,
-        "lr_stretch_intensity": params.lr_stretch_intensity,
+        **({"camera_forward_y": view.camera.forward[1], "lr_stretch_threshold": params.lr_stretch_threshold,
+            "lr_stretch_intensity": params.lr_stretch_intensity} if params.lr_stretches else {}),
         "min_height_per_distance": SELF_REFLECTION_FOOTPRINTS * footprint_per_distance,
         "height_w_from_ndc": tuple(view.height_w_from_ndc),
         **image_ndc_range(rt_size, target_shift),
@@ -87,8 +87,15 @@ class Dispatch(NamedTuple):
     defer_edges: bool
 
 
+# The rows a source's height comes from (glsl/sspr_mirror.glsl's height_above_plane). Whether a
+# source stands off the plane does not need them (height_w_from_ndc): Project reads them for its
+# key in the exact encoding and for the LR stretch, the dump's quadrilaterals for the heights.
+HEIGHT_UNIFORMS = frozenset({"relative_y_from_ndc", "relative_w_from_ndc", "camera_height"})
+
+
 class ProjectPass:
     shader_file = "sspr_project.comp"
+    reads_height = False  # besides the key and the stretch (the dump's quadrilaterals write it: quads.py)
     keeps_walk = True  # where the layout keeps the silhouette walk's reach: it writes it (Pick reads it)
     lists_edges = True  # its first dispatch lists the sources at an edge (EDGE_SOURCES), for the second
     marks_tiles = True  # it marks the tiles it writes into (targets.written_tiles)
@@ -112,8 +119,10 @@ class ProjectPass:
                                    "DEFER_EDGES": int(defer_edges)})
             # Deferring the edges, or reading the kept reach, the shader walks nowhere: it has no
             # search length.
-            set_uniforms(shader, {"rt_size": targets.size, **uniforms},
-                         optional=frozenset({"silhouette_search"}) if walk_reach == 2 or defer_edges else frozenset())
+            optional = {"silhouette_search"} if walk_reach == 2 or defer_edges else set()
+            if not (self.reads_height or layout.encoding == "exact" or defines["LR_STRETCH"]):
+                optional |= HEIGHT_UNIFORMS
+            set_uniforms(shader, {"rt_size": targets.size, **uniforms}, optional=frozenset(optional))
             if part == EDGE_SOURCES and self.lists_edges:
                 self.shaders.ctx.memory_barrier(AFTER_LIST)  # the first dispatch listed them
             SOURCES_LIST.run_over(shader, targets.sources, part)

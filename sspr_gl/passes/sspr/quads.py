@@ -23,6 +23,7 @@ class QuadsPass(ProjectPass):
     and what it writes differ."""
     shader_file = "sspr_quads.comp"
     keeps_walk = False  # it reads the walk's reach Project kept, as Pick does
+    reads_height = True
     dispatches = (Dispatch(EVERY_SOURCE, defer_edges=False),)  # each source once, edges and all
 
     def read(self, frame: FrameTargets, targets: SSPRTargets, defines: dict, uniforms: dict) -> dict[str, np.ndarray]:

@@ -47,8 +47,8 @@ CENTRES = Sampling()  # a frame without jitter: every frame without a history
 def surface_read_uniforms(params: Params, mirror: dict) -> dict:
     """What the surface read (color_read = surface) takes of Project's uniforms (`mirror`). It
     reads at the samples under an LR stretch, which moves images off the mirror's mapping the read
-    inverts: a uniform, so that the stretch compiles nothing."""
-    if params.lr_stretch_intensity > 0.0:
+    inverts: a uniform, so that Resolve compiles no variant for the stretch."""
+    if params.lr_stretches:
         return {"read_surface": False}
     return {"read_surface": True, **{name: mirror[name] for name in ("max_depth_step", "target_shift")}}
 
