@@ -342,29 +342,31 @@ bool reflects(vec4 ndc_point, vec4 image) {
         && all(lessThanEqual(image.xy, image_ndc_high * image.w));
 }
 
-// The homogeneous NDC point a source samples (glsl/screen.glsl's sampled_texel), and its mirror
-// image's clip coordinates: false over the background.
-bool source_point(ivec2 source, ivec2 rt_size, ivec2 full_size, out vec4 ndc_point, out vec4 image) {
-    ivec2 mid = sampled_texel(source, rt_size, full_size);
-    float depth = texelFetch(scene_depth, mid, 0).r;
+// The homogeneous NDC point of the full-size texel `mid` at `depth`, and its mirror image's clip
+// coordinates: false over the background.
+bool sample_point(ivec2 mid, float depth, ivec2 full_size, out vec4 ndc_point, out vec4 image) {
     ndc_point = vec4((vec2(mid) + 0.5) / vec2(full_size) * 2.0 - 1.0, depth, 1.0);
     image = mirror_clip_from_ndc * ndc_point;
     return !is_background(depth);
 }
 
-// Whether a source reflects something (reflects()): the test the list of sources Project runs
-// over is made by (glsl/sspr_sources.comp).
-bool source_reflects(ivec2 source, ivec2 rt_size, ivec2 full_size) {
+// Whether the point at full-size texel `mid` and `depth` reflects something (reflects()): the test
+// the list of sources Project runs over is made by (glsl/sspr_sources.comp, which reads the depths
+// of four sources at once).
+bool sample_reflects(ivec2 mid, float depth, ivec2 full_size) {
     vec4 ndc_point, image;
-    return source_point(source, rt_size, full_size, ndc_point, image) && reflects(ndc_point, image);
+    return sample_point(mid, depth, full_size, ndc_point, image) && reflects(ndc_point, image);
 }
 
 // Where a source's own sample's mirror image lands (in target texels), its homogeneous NDC point
-// and its height above the plane; false where it reflects nothing (source_reflects).
+// and its height above the plane; false where it reflects nothing (sample_reflects).
 bool source_image(ivec2 source, ivec2 rt_size, ivec2 full_size, out vec4 ndc_point, out float height,
                   out vec2 centre) {
+    ivec2 mid = sampled_texel(source, rt_size, full_size);
     vec4 image;
-    if (!source_point(source, rt_size, full_size, ndc_point, image) || !reflects(ndc_point, image)) return false;
+    if (!sample_point(mid, texelFetch(scene_depth, mid, 0).r, full_size, ndc_point, image) || !reflects(ndc_point, image)) {
+        return false;
+    }
     height = height_above_plane(ndc_point);
     centre = stretched_target(image, height, rt_size);
     return true;

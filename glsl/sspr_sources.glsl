@@ -1,7 +1,7 @@
 // The list of sources Project, Pick and the dump's quadrilaterals run over, each packed as the
 // exact encoding packs a source (sspr_hash.glsl's encode_source).
 // Part 0 (EVERY_SOURCE): the RT texels whose sample reflects something (sspr_mirror.glsl's
-// source_reflects; sspr_sources.comp makes it). Part 1 (EDGE_SOURCES): those of them with a corner the
+// sample_reflects; sspr_sources.comp makes it). Part 1 (EDGE_SOURCES): those of them with a corner the
 // surface does not run through (a silhouette, a crease, a fold, the RT's border), which Project's
 // first dispatch over part 0 leaves to a second (sspr_project.comp): there corners are extrapolated
 // and silhouettes walked, which lanes inside a surface would otherwise wait for. Every source can

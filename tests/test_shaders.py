@@ -13,7 +13,7 @@ from sspr_gl.params import ENCODINGS, PROJECTION_BUFFERS, Params
 from sspr_gl.passes.compute import work_group_defines
 from sspr_gl.passes.sspr.project import mirror_defines
 from sspr_gl.passes.sspr.shown import shown_defines
-from sspr_gl.passes.sspr.sources import SOURCES_PER_INVOCATION
+from sspr_gl.passes.sspr.sources import SOURCE_BLOCK
 from sspr_gl.passes.sspr.targets import Layout
 
 DATA = Path(__file__).parent / "data"
@@ -39,7 +39,7 @@ def test_every_shader_file_compiles(ctx, sspr_variant):
     glsl = resources.glsl_dir()
     # What the passes compile with (the shaders that do not read them ignore them).
     variant = {**work_group_defines(), **sspr_variant, **mirror_defines(Params()),
-               "SOURCES_PER_INVOCATION": SOURCES_PER_INVOCATION, **shown_defines()}
+               "SOURCE_BLOCK": SOURCE_BLOCK, **shown_defines()}
     for path in sorted(glsl.glob("*.comp")):
         shaders.compute_shader(ctx, path.name, variant).release()
     for fragment in sorted(glsl.glob("*.frag")):

@@ -2,7 +2,7 @@
 
 Reads: the full-size scene depth at each RT texel's sample; Project's view and parameters.
 Writes: targets.sources: the RT texels whose sample reflects something (glsl/sspr_mirror.glsl's
-        source_reflects), as its part EVERY_SOURCE, in the order the shader's atomics ran, behind
+        sample_reflects), as its part EVERY_SOURCE, in the order the shader's atomics ran, behind
         the group counts of an indirect dispatch over it (glsl/indirect_list.glsl; Project's
         first dispatch lists the part EDGE_SOURCES). The list is emptied from the CPU first, a
         write GL orders before the pass.
@@ -22,13 +22,14 @@ from ..targets import FrameTargets
 from .project import MAX_IMAGE_STEP
 from .targets import SOURCES_LIST, SSPRTargets
 
-# How many texels side by side in a row one invocation tests and appends with one atomic
-# (glsl/sspr_sources.comp): of 1, 2, 4, 8 and 16, 4 was the fastest on llvmpipe (docs/design.md,
+# One invocation tests a block of SOURCE_BLOCK x SOURCE_BLOCK texels and appends those that reflect
+# with one atomic (glsl/sspr_sources.comp): 2, whose four depths one gather reads where the RT is
+# the screen, was faster than 4 texels in a row, and those than 1, 2, 8 or 16 (docs/design.md,
 # "Only where there is work").
-SOURCES_PER_INVOCATION = 4
+SOURCE_BLOCK = 2
 
 # Of Project's uniforms (project.mirror_uniforms), those whether a source reflects depends on
-# (glsl/sspr_mirror.glsl's source_reflects); sample_offset only where the samples can move.
+# (glsl/sspr_mirror.glsl's sample_reflects); sample_offset only where the samples can move.
 SOURCE_TEST_UNIFORMS = frozenset({"mirror_clip_from_ndc", "height_w_from_ndc", "min_height_per_distance",
                                   "image_ndc_low", "image_ndc_high", "sample_offset"})
 
@@ -40,9 +41,8 @@ class SourcesPass:
     def run(self, frame: FrameTargets, targets: SSPRTargets, uniforms: dict):
         """`uniforms`: Project's (project.mirror_uniforms)."""
         shader = self.shaders({**targets.layout.sample_defines(), "MAX_IMAGE_STEP": MAX_IMAGE_STEP,
-                               "SOURCES_PER_INVOCATION": SOURCES_PER_INVOCATION})
+                               "SOURCE_BLOCK": SOURCE_BLOCK})
         source_uniforms = {name: value for name, value in uniforms.items() if name in SOURCE_TEST_UNIFORMS}
         set_uniforms(shader, {"rt_size": targets.size, **source_uniforms})
         frame.depth.use(TextureUnit.SCENE_DEPTH)
-        width, height = targets.size
-        SOURCES_LIST.fill(shader, targets.sources, (math.ceil(width / SOURCES_PER_INVOCATION), height))
+        SOURCES_LIST.fill(shader, targets.sources, tuple(math.ceil(side / SOURCE_BLOCK) for side in targets.size))
