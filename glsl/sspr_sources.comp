@@ -24,7 +24,8 @@ void main() {
     uint reflecting = 0u;  // bit k: the block's texel k, x then y
     for (int k = 0; k < SOURCE_BLOCK * SOURCE_BLOCK; ++k) {
         ivec2 source = first + ivec2(k % SOURCE_BLOCK, k / SOURCE_BLOCK);
-        ivec2 mid = sampled_texel(source, rt_size, full_size);
+        // A block the RT's edge cuts reads its last texel for those past it, which it skips.
+        ivec2 mid = sampled_texel(min(source, rt_size - 1), rt_size, full_size);
 #if GATHERED
         float depth = k == 0 ? gathered.w : k == 1 ? gathered.z : k == 2 ? gathered.x : gathered.y;
 #else

@@ -36,8 +36,11 @@ def winner_uniforms(view: FrameView) -> dict:
 def shown_defines() -> dict[str, int]:
     """What glsl/sspr_shown.comp is compiled for besides the projection's layout: a work group is
     a tile, SHOWN_TEXELS_PER_INVOCATION texels to an invocation."""
-    return {"SHOWN_TEXELS_PER_INVOCATION": SHOWN_TEXELS_PER_INVOCATION,
-            "SHOWN_INVOCATION_ROWS": compute.GROUP_SIZE // SHOWN_TEXELS_PER_INVOCATION}
+    rows, left_over = divmod(compute.GROUP_SIZE, SHOWN_TEXELS_PER_INVOCATION)
+    if left_over:
+        raise ValueError(f"a tile's {compute.GROUP_SIZE} rows do not split into invocations of "
+                         f"{SHOWN_TEXELS_PER_INVOCATION} texels")
+    return {"SHOWN_TEXELS_PER_INVOCATION": SHOWN_TEXELS_PER_INVOCATION, "SHOWN_INVOCATION_ROWS": rows}
 
 
 class ShownPass:
