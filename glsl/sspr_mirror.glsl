@@ -395,13 +395,18 @@ bool mirror_footprint(ivec2 source, ivec2 rt_size, out float height, out vec2 c0
     ivec2 high = sampled_texel(source + 1, rt_size, full_size);
     vec3 xs = (vec3(low.x, mid.x, high.x) + 0.5) / float(full_size.x) * 2.0 - 1.0;
     vec3 ys = (vec3(low.y, mid.y, high.y) + 0.5) / float(full_size.y) * 2.0 - 1.0;
-    // Where the three columns' and rows' samples lie in RT texels, and where the source's texel's
-    // edges lie between them.
-    vec3 sample_x = (vec3(low.x, mid.x, high.x) + 0.5) * (float(rt_size.x) / float(full_size.x));
+    // Where the source's texel's edges lie between the three columns' and rows' samples. Where the
+    // RT is the screen every sample is at its texel's centre, half way, exactly as the division
+    // below gives it.
+#if SAMPLE_STRIDE == 1
+    const vec2 at_low = vec2(0.5), at_high = vec2(0.5);
+#else
+    vec3 sample_x = (vec3(low.x, mid.x, high.x) + 0.5) * (float(rt_size.x) / float(full_size.x));  // in RT texels
     vec3 sample_y = (vec3(low.y, mid.y, high.y) + 0.5) * (float(rt_size.y) / float(full_size.y));
     vec2 edge_low = vec2(source), edge_high = vec2(source + 1);
     vec2 at_low = (edge_low - vec2(sample_x.x, sample_y.x)) / (vec2(sample_x.y, sample_y.y) - vec2(sample_x.x, sample_y.x));
     vec2 at_high = (edge_high - vec2(sample_x.y, sample_y.y)) / (vec2(sample_x.z, sample_y.z) - vec2(sample_x.y, sample_y.y));
+#endif
 
     // The source itself.
     vec4 ndc_point;
