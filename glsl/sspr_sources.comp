@@ -4,8 +4,9 @@
 // Each invocation tests a block of SOURCE_BLOCK x SOURCE_BLOCK texels (sources.py) and appends
 // those that reflect with one atomic: where much of the screen reflects (hall), one atomic a
 // source on the list's one counter cost more than the test itself on a software rasterizer. Where
-// the RT is the screen, one gather reads a 2x2 block's four depths. The order of the list is the order the atomics ran in; nothing that
-// reads it depends on it (Project's and Pick's writes are atomic minimums).
+// the RT is the screen, one gather reads a 2x2 block's four depths. The order of the list is the
+// order the atomics ran in; nothing that reads it depends on it (Project's and Pick's writes are
+// atomic minimums).
 layout(local_size_x = GROUP_SIZE, local_size_y = GROUP_SIZE) in;
 #include "sspr_mirror.glsl"
 #include "sspr_sources.glsl"

@@ -16,7 +16,7 @@ from sspr_gl.errors import UserError
 from sspr_gl.frame import Renderer
 from sspr_gl.params import ENCODINGS
 from sspr_gl.passes import compute
-from sspr_gl.passes.compute import LIST_GROUP_SIZE, LIST_ROW_GROUPS
+from sspr_gl.passes.compute import GROUP_SIZE, LIST_GROUP_SIZE, LIST_ROW_GROUPS
 from sspr_gl.passes.sspr.project import MAX_IMAGE_STEP, SELF_REFLECTION_FOOTPRINTS
 from sspr_gl.passes.sspr.shown import HOLE_MARCH
 from sspr_gl.passes.sspr.targets import EMPTY_HASH, Layout, _check_fits
@@ -35,7 +35,7 @@ RUG = """
 """
 
 
-TILE = 8  # texels a side: a tile is a work group of compute.GROUP_SIZE x GROUP_SIZE
+TILE = GROUP_SIZE  # texels a side: a tile is a work group
 
 
 def assert_header_counts(header, length, row_groups=LIST_ROW_GROUPS, group_entries=LIST_GROUP_SIZE):

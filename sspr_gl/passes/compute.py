@@ -41,9 +41,14 @@ class ShaderVariants:
         return self.compiled[key]
 
 
+def tiles_size(size: tuple[int, int]) -> tuple[int, int]:
+    """The work groups of a 2D pass over `size`: its tiles of GROUP_SIZE x GROUP_SIZE texels."""
+    return math.ceil(size[0] / GROUP_SIZE), math.ceil(size[1] / GROUP_SIZE)
+
+
 def dispatch(shader: moderngl.ComputeShader, size: tuple[int, int]):
     """One invocation per texel of `size`; the shaders return early past the edge."""
-    shader.run(math.ceil(size[0] / GROUP_SIZE), math.ceil(size[1] / GROUP_SIZE))
+    shader.run(*tiles_size(size))
 
 
 # The barrier between the pass that appends to a list and the dispatch over it: the shaders read

@@ -24,7 +24,8 @@ from .targets import SHOWN_LIST, TILES_LIST, SSPRTargets
 # the holes came out the same with four (docs/design.md).
 HOLE_MARCH = 2
 # How many texels of a column of its tile one invocation finds the winners of and lists with one
-# atomic (glsl/sspr_shown.comp; a divisor of compute.GROUP_SIZE): 4, as in Sources (sources.py).
+# atomic (glsl/sspr_shown.comp; a divisor of compute.GROUP_SIZE; docs/design.md, "Only where
+# there is work").
 SHOWN_TEXELS_PER_INVOCATION = 4
 
 

@@ -13,7 +13,7 @@ from ...errors import UserError
 from ...gl.bindings import ImageUnit, StorageBinding
 from ...gl.memory import RESOURCES
 from ...params import Params
-from ..compute import GROUP_SIZE, ListShape
+from ..compute import ListShape, tiles_size
 from ..targets import reflection_texture, scaled_size
 
 EMPTY_HASH = 0xFFFFFFFF
@@ -32,11 +32,6 @@ SHOWN_LIST = ListShape(StorageBinding.SHOWN, entry_uints=2)
 # The tiles of a grid (the RT's, or a temporal history's) near what Project wrote, packed alike: the
 # Shown and temporal passes run over them (glsl/sspr_tiles.glsl).
 TILES_LIST = ListShape(StorageBinding.TILES, entry_uints=1)
-
-
-def tiles_size(size: tuple[int, int]) -> tuple[int, int]:
-    """The grid of tiles of a grid of `size`: GROUP_SIZE x GROUP_SIZE texels each."""
-    return (-(-size[0] // GROUP_SIZE), -(-size[1] // GROUP_SIZE))
 
 
 @dataclass(frozen=True)

@@ -17,9 +17,9 @@ import moderngl
 
 from ...gl.bindings import ImageUnit
 from ...gl.uniforms import set_uniforms
-from ..compute import ShaderVariants
+from ..compute import ShaderVariants, tiles_size
 from .shown import HOLE_MARCH
-from .targets import TILES_LIST, SSPRTargets, tiles_size
+from .targets import TILES_LIST, SSPRTargets
 
 # How far, in RT texels, what a pass reads around the texel under a pixel reaches: the Shown
 # pass reads only the texel's own winner (beyond the hole march), the temporal pass its texel's
