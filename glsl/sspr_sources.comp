@@ -38,6 +38,6 @@ void main() {
     uint index = list_append_many(EVERY_SOURCE, uint(bitCount(reflecting)));
     for (int k = 0; k < SOURCE_BLOCK * SOURCE_BLOCK; ++k) {
         ivec2 source = first + ivec2(k % SOURCE_BLOCK, k / SOURCE_BLOCK);
-        if ((reflecting & (1u << k)) != 0u) listed[entry_start(EVERY_SOURCE, index++)] = encode_source(source);
+        if ((reflecting & (1u << k)) != 0u) store_source(EVERY_SOURCE, index++, source);
     }
 }

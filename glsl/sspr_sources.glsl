@@ -14,8 +14,13 @@
 const int EVERY_SOURCE = 0;
 const int EDGE_SOURCES = 1;
 
+// Where a source of `part` goes; `index` from list_append_many.
+void store_source(int part, uint index, ivec2 source) {
+    listed[entry_start(part, index)] = encode_source(source);
+}
+
 void list_source(ivec2 source, int part) {
-    listed[list_append(part)] = encode_source(source);
+    store_source(part, list_append_many(part, 1u), source);
 }
 
 bool listed_source(out ivec2 source) {
