@@ -33,7 +33,14 @@
 // everywhere). Over the background it follows the edge too, but lets it reach only farther than
 // half way: pulled in, an edge leaves empty texels that nothing behind fills, and where a box's
 // vertical side meets its slanted bottom edge the walk reads the corner as one line's step and
-// would pull the side in. Over the floor itself (which the mirror does not show), half way.
+// would pull the side in. Where the walk's run is straight (silhouette_reach) and its line lies
+// short of half way, the part of the quadrilateral from a quarter step past the line out to half
+// way is a margin: a texel it alone covers takes the source's key with MARGIN_KEY set
+// (sspr_hash.glsl), so it is filled there only where no other source covers it (the texels beside
+// a column, where the mirror shows what stands behind it, keep that) and no hole opens. The
+// quarter step keeps the texels of a line a little short; over a curved silhouette the line is a
+// chord inside the curve, so there is no margin. Over the floor itself (which the mirror does not
+// show), half way.
 // A sliver, a surface one sample wide across an axis beside a nearer surface (a face seen edge-on
 // beside the front it turns from, or a strip of a surface that goes on behind the nearer one),
 // says nothing of its width inside its texel but that it holds the sample: taking the width
@@ -48,6 +55,7 @@
 // The code keeps the 3x3 neighbourhood in named variables, not arrays: a compiler may put an
 // array that loops index in memory, which costs a software rasterizer more than all the math.
 #include "screen.glsl"
+#include "sspr_hash.glsl"
 
 layout(binding = TEXTURE_SCENE_DEPTH) uniform sampler2D scene_depth;  // full size
 uniform mat4 mirror_clip_from_ndc;  // clip_from_relative @ mirror @ relative_from_clip (view.py)
@@ -231,6 +239,7 @@ uniform int silhouette_search;
 // dump's quadrilaterals): the walk is most of a silhouette source's cost, which Pick would pay
 // twice. It is kept in half floats, which Project then uses too, so that both place the corners
 // alike, to the bit.
+// A margin's side is kept negated: the inner reach where the margin starts (see mirror_footprint).
 #if WALK_REACH == 1
 layout(rg16f, binding = IMAGE_WALK_REACH) uniform writeonly image2D walk_reach;  // RT size
 #elif WALK_REACH == 2
@@ -260,9 +269,12 @@ bool silhouette_ends(ivec2 at, ivec2 across, ivec2 rt_size, ivec2 full_size, ino
 // (one loop, not two: a software rasterizer pays for every loop at every source) while it keeps
 // between the same two columns of samples; the edge is the line from the run's middle (half way)
 // to the middle of the step at either end of it, half way toward an end without a step.
-// `stepped`: whether either end has a step.
+// `stepped`: whether either end has a step. `straight`: whether the run goes on at least a sample
+// each way and the depth along it is nearly affine (the slopes from the source to the run's last
+// samples either way within a half of each other), as a straight edge in 3D images: a curved
+// silhouette (a ball's limb) is not, and the line through its steps' middles is a chord inside it.
 vec2 silhouette_reach(ivec2 source, ivec2 across, ivec2 along, float depth, ivec2 rt_size, ivec2 full_size,
-                      out bool stepped) {
+                      out bool stepped, out bool straight) {
     float back = -1.0, ahead = -1.0;
     float back_end = float(silhouette_search) + 0.5, ahead_end = back_end;
     float back_depth = depth, ahead_depth = depth;
@@ -278,6 +290,10 @@ vec2 silhouette_reach(ivec2 source, ivec2 across, ivec2 along, float depth, ivec
         }
     }
     stepped = ahead >= 0.0 || back >= 0.0;
+    float ahead_run = ahead_end - 0.5, back_run = back_end - 0.5;  // samples in the run each way
+    float ahead_slope = (ahead_depth - depth) / max(ahead_run, 1.0), back_slope = (depth - back_depth) / max(back_run, 1.0);
+    straight = ahead_run >= 1.0 && back_run >= 1.0
+            && abs(ahead_slope - back_slope) <= 0.5 * max(abs(ahead_slope), abs(back_slope)) + 1e-6 * depth;
     float middle = 0.5 * (ahead_end - back_end);
     vec2 reach;
     for (int corner = 0; corner < 2; ++corner) {
@@ -381,13 +397,31 @@ bool source_image(ivec2 source, ivec2 rt_size, ivec2 full_size, out vec4 ndc_poi
 #define DEFER_EDGES 0
 #endif
 
+// Where a quadrilateral has a margin over the background (see the header): the quadrilateral
+// without it, whose texels take the source's own key; those of the whole outside it, the key with
+// MARGIN_KEY set.
+struct Margin {
+    bool present;
+    vec2 c0, c1, c2, c3;
+};
+
+// How far past the walk's line a margin starts, in steps.
+const float MARGIN_START = 0.25;
+
+// The key a source covering the texel centre `point` writes there: `key`, or with MARGIN_KEY set
+// where the point lies in the source's margin.
+uint texel_key(uint key, Margin margin, vec2 point) {
+    return margin.present && !covers(margin.c0, margin.c1, margin.c2, margin.c3, point) ? key | MARGIN_KEY : key;
+}
+
 // False where the source reflects nothing: background, at or under the plane, an image behind the
 // camera, turned away from the mirror, or off the screen (or, with DEFER_EDGES, where it is at an
 // edge: `at_edge`). Else its height and the corners of the quadrilateral it covers, in target
-// texels, in the order (-,-), (+,-), (+,+), (-,+) of source x and y.
+// texels, in the order (-,-), (+,-), (+,+), (-,+) of source x and y, and its margin.
 bool mirror_footprint(ivec2 source, ivec2 rt_size, out float height, out vec2 c0, out vec2 c1, out vec2 c2,
-                      out vec2 c3, out bool at_edge) {
+                      out vec2 c3, out Margin margin, out bool at_edge) {
     at_edge = false;
+    margin.present = false;
     if (any(greaterThanEqual(source, rt_size))) return false;
     ivec2 full_size = textureSize(scene_depth, 0);
     ivec2 low = sampled_texel(source - 1, rt_size, full_size);
@@ -509,27 +543,45 @@ bool mirror_footprint(ivec2 source, ivec2 rt_size, out float height, out vec2 c0
             hiding = !x11 && right_in && is_background(n21.z) ? 0 : !x01 && left_in && is_background(n01.z) ? 1
                    : !y11 && above_in && is_background(n12.z) ? 2 : !y10 && below_in && is_background(n10.z) ? 3 : -1;
         }
+        vec2 inner_reach = vec2(0.0);
         if (hiding >= 0) {
+            // The side's reach, negated where the side has a margin: then the inner reach.
 #if WALK_REACH == 2
-            vec2 side = imageLoad(walk_reach, source).xy;
+            vec2 kept = imageLoad(walk_reach, source).xy;
 #else
             ivec2 across = hiding == 0 ? ivec2(1, 0) : hiding == 1 ? ivec2(-1, 0) : hiding == 2 ? ivec2(0, 1) : ivec2(0, -1);
-            bool stepped;
-            vec2 reach = silhouette_reach(source, across, ivec2(across.y != 0, across.x != 0), depth, rt_size, full_size,
-                                          stepped);
-            if (over_background) reach = max(reach, vec2(HALF_WAY));
+            bool stepped, straight;
+            vec2 walked = silhouette_reach(source, across, ivec2(across.y != 0, across.x != 0), depth, rt_size,
+                                           full_size, stepped, straight);
+            vec2 reach = over_background ? max(walked, vec2(HALF_WAY)) : walked;
             bool sliver = hiding < 2 ? x_sliver : y_sliver;
-            vec2 side = hiding == 0 ? right : hiding == 1 ? left : hiding == 2 ? up : down;
-            if (!sliver || (stepped && !over_background)) side = reach;
+            vec2 kept = hiding == 0 ? right : hiding == 1 ? left : hiding == 2 ? up : down;
+            if (!sliver || (stepped && !over_background)) kept = reach;
+            if (over_background && !sliver && straight && any(lessThan(walked, reach))) {
+                kept = -min(walked + MARGIN_START, reach);  // at least MARGIN_START: negative
+            }
 #if WALK_REACH == 1
-            side = unpackHalf2x16(packHalf2x16(side));
-            imageStore(walk_reach, source, vec4(side, 0.0, 0.0));
+            kept = unpackHalf2x16(packHalf2x16(kept));
+            imageStore(walk_reach, source, vec4(kept, 0.0, 0.0));
 #endif
 #endif
+            margin.present = kept.x < 0.0;
+            inner_reach = -kept;
+            // A margin's reach is half way wherever the walk's line was short of it, else the line.
+            vec2 side = margin.present ? max(inner_reach, vec2(HALF_WAY)) : kept;
             if (hiding == 0) right = side;
             else if (hiding == 1) left = side;
             else if (hiding == 2) up = side;
             else down = side;
+        }
+        if (margin.present) {
+            vec2 inner_right = hiding == 0 ? inner_reach : right, inner_left = hiding == 1 ? inner_reach : left;
+            vec2 inner_up = hiding == 2 ? inner_reach : up, inner_down = hiding == 3 ? inner_reach : down;
+            margin.c0 = shared0 ? c0 : centre - inner_left.x * step_x - inner_down.x * step_y;
+            margin.c1 = shared1 ? c1 : centre + inner_right.x * step_x - inner_down.y * step_y;
+            margin.c2 = shared2 ? c2 : centre + inner_right.y * step_x + inner_up.y * step_y;
+            margin.c3 = shared3 ? c3 : centre - inner_left.y * step_x + inner_up.x * step_y;
+            margin.present = keep_facing_part(margin.c0, margin.c1, margin.c2, margin.c3);
         }
 #endif
         if (!shared0) c0 = centre - left.x * step_x - down.x * step_y;

@@ -7,9 +7,11 @@ layout(local_size_x = LIST_GROUP_SIZE) in;
 #include "sspr_mirror.glsl"
 #include "sspr_sources.glsl"
 
-// Per source, row by row: covers (1 or 0), its height above the plane, then its corners (x, y)
-// in target texels in the order (-,-), (+,-), (+,+), (-,+) of source x and y; all 0 where it
-// covers nothing (the pass makes the buffer zero: a source not listed writes nothing).
+// Per source, row by row: covers (1 or 0), its height above the plane, its corners (x, y) in
+// target texels in the order (-,-), (+,-), (+,+), (-,+) of source x and y, whether it has a
+// margin (1 or 0), and the corners of the quadrilateral without it (its own where it has none);
+// all 0 where it covers nothing (the pass makes the buffer zero: a source not listed writes
+// nothing).
 layout(std430, binding = STORAGE_QUADS) writeonly buffer Quads { float quads[]; };
 
 void main() {
@@ -17,10 +19,18 @@ void main() {
     if (!listed_source(source)) return;
     float height;
     vec2 c0, c1, c2, c3;
+    Margin margin;
     bool at_edge;  // never: it is compiled without DEFER_EDGES
-    bool covers_some = mirror_footprint(source, rt_size, height, c0, c1, c2, c3, at_edge);
-    float[10] values = covers_some ? float[10](1.0, height, c0.x, c0.y, c1.x, c1.y, c2.x, c2.y, c3.x, c3.y)
-                                   : float[10](0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0);
-    int first = (source.y * rt_size.x + source.x) * 10;
-    for (int k = 0; k < 10; ++k) quads[first + k] = values[k];
+    int first = (source.y * rt_size.x + source.x) * VALUES_PER_SOURCE;
+    if (!mirror_footprint(source, rt_size, height, c0, c1, c2, c3, margin, at_edge)) return;
+    if (!margin.present) {
+        margin.c0 = c0;
+        margin.c1 = c1;
+        margin.c2 = c2;
+        margin.c3 = c3;
+    }
+    float[VALUES_PER_SOURCE] values = float[VALUES_PER_SOURCE](
+        1.0, height, c0.x, c0.y, c1.x, c1.y, c2.x, c2.y, c3.x, c3.y, float(margin.present),
+        margin.c0.x, margin.c0.y, margin.c1.x, margin.c1.y, margin.c2.x, margin.c2.y, margin.c3.x, margin.c3.y);
+    for (int k = 0; k < VALUES_PER_SOURCE; ++k) quads[first + k] = values[k];
 }

@@ -70,3 +70,40 @@ def test_every_corner_lies_within_reach_of_the_mirror_math_image(renderers, scen
     assert covering.sum() > 100 and np.isfinite(apart).all()
     assert (apart <= reach + 1e-3).all()
     assert not buffers["quads"][~covering].any() and not buffers["source_height"][~covering].any()
+
+
+def cross_to(corners, points):
+    """(..., 4, p): for each quadrilateral of `corners` (..., 4, 2) and each point, the cross product
+    of each edge with the point (positive: left of it, outside), and float32's rounding of it for
+    corners some hundreds of texels from the origin."""
+    edges = np.roll(corners, -1, axis=-2) - corners
+    to_point = points[..., None, :, :] - corners[..., :, None, :]
+    cross = edges[..., None, 0] * to_point[..., 1] - edges[..., None, 1] * to_point[..., 0]
+    rounding = 1e-5 * np.linalg.norm(edges, axis=-1) * (np.abs(corners).max() + 1.0)
+    return cross, rounding[..., None]
+
+
+@pytest.mark.parametrize("encoding", ENCODINGS)
+def test_a_margin_wins_only_where_no_source_covers_the_texel_without_one(renderers, encoding):
+    """A margin's key is above every other key, so a texel some source covers by more than its
+    margin (its inner quadrilateral) is never won by a margin, and where no margin won, the
+    winner's inner quadrilateral holds the texel."""
+    renderer = renderers("arcade")  # thin columns over the sky, and others behind them in the mirror
+    params = renderer.scene.params.replace(encoding=encoding, **metrics.NOTHING_HIDDEN)
+    buffers = renderer.render((640, 360), params, dump=True).buffers
+    won_by_margin = buffers["margin"]
+    ys, xs = np.nonzero(won_by_margin)
+    assert buffers["quad_margin"].sum() > 200 and xs.size > 3
+    source = buffers["source"][ys, xs]
+    assert buffers["quad_margin"][source[:, 1], source[:, 0]].all()
+    centres = np.stack([xs + 0.5, ys + 0.5], axis=-1).astype(np.float64)
+    inner = buffers["inner_quads"][buffers["quad_covers"]].astype(np.float64)
+    for chunk in np.array_split(inner, max(1, len(inner) // 2000)):
+        cross, rounding = cross_to(chunk, centres)
+        assert not (cross < -rounding).all(axis=-2).any()
+
+    ys, xs = np.nonzero((buffers["source"][..., 0] >= 0) & ~won_by_margin)
+    source = buffers["source"][ys, xs]
+    corners = buffers["inner_quads"][source[:, 1], source[:, 0]].astype(np.float64)
+    cross, rounding = cross_to(corners, np.stack([xs + 0.5, ys + 0.5], axis=-1)[:, None, :])
+    assert (cross <= rounding).all()

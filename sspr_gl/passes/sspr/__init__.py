@@ -49,6 +49,7 @@ from .shown import ShownPass
 from .sources import SourcesPass
 from .targets import (
     EMPTY_HASH,
+    MARGIN_KEY,
     Layout,
     SSPRTargets,
     decode_exact_sources,
@@ -166,8 +167,10 @@ class SSPR:
         if self.projected is not None:
             frame, defines, uniforms = self.projected
             quads = {**self.targets.read_lists(), **self.quads.read(frame, self.targets, defines, uniforms)}
+        reached = layers[0] != EMPTY_HASH
+        margin = reached & (layers[0] >= MARGIN_KEY)  # won by a source's margin (glsl/sspr_hash.glsl)
         if self.targets.layout.encoding == "seed":
-            return {"hash": layers[0], "source": decode_sources(layers[0]), **quads}
-        heights = layers[0].view(np.float32).copy()
-        heights[layers[0] == EMPTY_HASH] = -1.0  # as "source" is -1 there: nothing reached the texel
-        return {"height": heights, "source": decode_exact_sources(layers[1]), **quads}
+            return {"hash": layers[0], "source": decode_sources(layers[0]), "margin": margin, **quads}
+        heights = (layers[0] & ~np.uint32(MARGIN_KEY)).view(np.float32)
+        heights[~reached] = -1.0  # as "source" is -1 there: nothing reached the texel
+        return {"height": heights, "source": decode_exact_sources(layers[1]), "margin": margin, **quads}

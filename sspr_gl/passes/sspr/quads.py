@@ -3,8 +3,9 @@
 Reads: what Pick reads of Project's inputs and outputs (the full-size scene depth, the silhouette
        walk's reach where Project kept it; the view and parameters as Project's uniforms).
 Writes: a storage buffer made for one read-back and released: per source, whether its mirrored
-        quadrilateral covers anything, its height above the plane and the quadrilateral's corners
-        in target texels, exactly as Project placed them.
+        quadrilateral covers anything, its height above the plane, the quadrilateral's corners in
+        target texels, and whether it has a margin and the corners without it, exactly as Project
+        placed them.
 """
 
 import moderngl
@@ -15,7 +16,7 @@ from ..targets import FrameTargets
 from .project import Dispatch, ProjectPass
 from .targets import EVERY_SOURCE, SSPRTargets
 
-VALUES_PER_SOURCE = 10  # covers, height, four corners (glsl/sspr_quads.comp)
+VALUES_PER_SOURCE = 19  # covers, height, four corners, has a margin, four inner corners (glsl/sspr_quads.comp)
 
 
 class QuadsPass(ProjectPass):
@@ -32,10 +33,12 @@ class QuadsPass(ProjectPass):
         buffer = ctx.buffer(bytes(width * height * VALUES_PER_SOURCE * 4))  # a source not listed writes nothing
         try:
             buffer.bind_to_storage_buffer(StorageBinding.QUADS)
-            self.run(frame, targets, defines, uniforms)
+            self.run(frame, targets, {**defines, "VALUES_PER_SOURCE": VALUES_PER_SOURCE}, uniforms)
             ctx.memory_barrier(moderngl.BUFFER_UPDATE_BARRIER_BIT)
             values = np.frombuffer(buffer.read(), np.float32).reshape(height, width, VALUES_PER_SOURCE)
         finally:
             buffer.release()
         return {"quad_covers": values[..., 0] > 0.5, "source_height": values[..., 1].copy(),
-                "quads": values[..., 2:].reshape(height, width, 4, 2).copy()}
+                "quads": values[..., 2:10].reshape(height, width, 4, 2).copy(),
+                "quad_margin": values[..., 10] > 0.5,
+                "inner_quads": values[..., 11:].reshape(height, width, 4, 2).copy()}

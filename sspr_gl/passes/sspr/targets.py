@@ -17,6 +17,7 @@ from ..compute import ListShape, tiles_size
 from ..targets import reflection_texture, scaled_size
 
 EMPTY_HASH = 0xFFFFFFFF
+MARGIN_KEY = 0x80000000  # a key's top bit: the texel was won by a source's margin (glsl/sspr_hash.glsl)
 # The motion of a texel that shows nothing, or whose point the last frame did not see
 # (glsl/sspr_motion.glsl's, which Clear fills the motion with).
 MOTION_OFF_SCREEN = 2.0
@@ -102,7 +103,7 @@ def decode_sources(hashes: np.ndarray) -> np.ndarray:
     """The source texel (x, y) of each seed hash, -1 where empty: numpy's twin of hash_source()
     in glsl/sspr_hash.glsl, for the dump."""
     hashes = hashes.astype(np.uint32)
-    return _sources(hashes, (hashes >> 8) & 0xFFF, hashes >> 20)
+    return _sources(hashes, (hashes >> 7) & 0xFFF, (hashes >> 19) & 0xFFF)
 
 
 def decode_exact_sources(records: np.ndarray) -> np.ndarray:
