@@ -12,6 +12,7 @@ from sspr_gl.gl import shaders
 from sspr_gl.params import ENCODINGS, PROJECTION_BUFFERS, Params
 from sspr_gl.passes.compute import work_group_defines
 from sspr_gl.passes.sspr.project import mirror_defines
+from sspr_gl.passes.sspr.quads import VALUES_PER_SOURCE
 from sspr_gl.passes.sspr.shown import shown_defines
 from sspr_gl.passes.sspr.sources import SOURCE_BLOCK
 from sspr_gl.passes.sspr.targets import Layout
@@ -39,7 +40,7 @@ def test_every_shader_file_compiles(ctx, sspr_variant):
     glsl = resources.glsl_dir()
     # What the passes compile with (the shaders that do not read them ignore them).
     variant = {**work_group_defines(), **sspr_variant, **mirror_defines(Params()),
-               "SOURCE_BLOCK": SOURCE_BLOCK, **shown_defines()}
+               "SOURCE_BLOCK": SOURCE_BLOCK, "VALUES_PER_SOURCE": VALUES_PER_SOURCE, **shown_defines()}
     for path in sorted(glsl.glob("*.comp")):
         shaders.compute_shader(ctx, path.name, variant).release()
     for fragment in sorted(glsl.glob("*.frag")):
