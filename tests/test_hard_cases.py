@@ -121,8 +121,10 @@ def test_an_edge_on_side_covers_no_more_than_its_sample_says(results, encoding):
 def test_a_strip_between_columns_takes_its_edge_from_the_walk(results, encoding):
     """A far column one sample wide between a farther column and a nearer one: its side toward the
     farther one reached only a sliver's width, so its mirrored edge fell short of texels the main
-    view saw (5.0 dB under the ceiling on llvmpipe); placed by the silhouette walk's steps, 3.1."""
-    assert results["a column's strip between a farther and a nearer one", encoding]["gap_db"] <= 4.0
+    view saw (5.0 dB under the ceiling on llvmpipe); placed by the silhouette walk's steps, 3.1; with
+    the columns' straight edges over the sky as margins, which the column seen behind them in the
+    mirror takes, 2.2."""
+    assert results["a column's strip between a farther and a nearer one", encoding]["gap_db"] <= 2.7
 
 
 @pytest.mark.parametrize("encoding", ENCODINGS)
