@@ -17,9 +17,11 @@
 // gap or overlap, however perspective stretches it); at a silhouette or a crease, extrapolated
 // from the source's own image along the sides where the surface continues, or along the mapping
 // of a flat, camera-facing patch where it continues on neither. Of a quadrilateral the mirror's
-// own silhouette folds, the part that faces the mirror covers (keep_facing_part). Reading the colour of
-// the covering source is then reading the main image where the exact inverse mapping lands, to the
-// texel: what the metrics' ceiling does.
+// own silhouette folds, the part that faces the mirror covers (keep_facing_part); that triangle is
+// a chord inside the silhouette's curve, so it misses the texels just past it, which the main view
+// saw, and its margin (below) reaches FOLD_MARGIN further. Reading the colour of the covering
+// source is then reading the main image where the exact inverse mapping lands, to the texel: what
+// the metrics' ceiling does.
 //
 // How far an extrapolated side reaches. Toward a nearer surface (the one that hides this one), a
 // whole step: the hidden surface goes on behind it, and where both cover a texel the lower wins,
@@ -329,13 +331,15 @@ float side_reach(vec4 self, vec4 neighbour) {
 // texels. One the mirror's own silhouette of a curved surface runs through (the fold, where the
 // surface turns away) is folded: part of it faces the mirror and reaches the silhouette, part
 // does not. It keeps the triangle of its corners that faces the mirror most, as a quadrilateral
-// with one corner twice: culled whole, it leaves empty the texels between the last quadrilateral
-// that faces the mirror and the silhouette, which the main view saw. False where no triangle
-// faces it.
-bool keep_facing_part(inout vec2 c0, inout vec2 c1, inout vec2 c2, inout vec2 c3) {
+// with one corner twice (c2 == c3 or c0 == c1: `folded`): culled whole, it leaves empty the
+// texels between the last quadrilateral that faces the mirror and the silhouette, which the main
+// view saw. False where no triangle faces it.
+bool keep_facing_part(inout vec2 c0, inout vec2 c1, inout vec2 c2, inout vec2 c3, out bool folded) {
     float a012 = cross2(c1 - c0, c2 - c0), a023 = cross2(c2 - c0, c3 - c0);
     float a013 = cross2(c1 - c0, c3 - c0), a123 = cross2(c2 - c1, c3 - c1);
+    folded = false;
     if (max(max(a012, a023), max(a013, a123)) < 0.0) return true;
+    folded = true;
     float most = min(min(a012, a023), min(a013, a123));
     if (most >= 0.0) return false;
     if (most == a012) c3 = c2;
@@ -343,6 +347,24 @@ bool keep_facing_part(inout vec2 c0, inout vec2 c1, inout vec2 c2, inout vec2 c3
     else if (most == a013) c2 = c3;
     else c0 = c1;
     return true;
+}
+
+// How far a folded quadrilateral's margin reaches past its triangle, in target texels, and how many
+// times its size the triangle may grow to: a sliver's sharp corners would otherwise run far off.
+// Both measured (docs/design.md, Folds).
+const float FOLD_MARGIN = 0.2;
+const float FOLD_MARGIN_MOST_SCALE = 10.0;
+
+// The triangle a, b, c grown about its incentre so that each side moves `by` outward, or as far as
+// FOLD_MARGIN_MOST_SCALE lets it.
+void grow_triangle(inout vec2 a, inout vec2 b, inout vec2 c, float by) {
+    float la = length(b - c), lb = length(c - a), lc = length(a - b), perimeter = la + lb + lc;
+    float inradius = abs(cross2(b - a, c - a)) / perimeter;
+    vec2 incentre = (la * a + lb * b + lc * c) / perimeter;
+    float scale = min(1.0 + by / inradius, FOLD_MARGIN_MOST_SCALE);
+    a = incentre + scale * (a - incentre);
+    b = incentre + scale * (b - incentre);
+    c = incentre + scale * (c - incentre);
 }
 
 // Whether the point a source samples reflects something: it stands off the plane (at or under it
@@ -397,8 +419,8 @@ bool source_image(ivec2 source, ivec2 rt_size, ivec2 full_size, out vec4 ndc_poi
 #define DEFER_EDGES 0
 #endif
 
-// Where a quadrilateral has a margin over the background (see the header): the quadrilateral
-// without it, whose texels take the source's own key; those of the whole outside it, the key with
+// Where a quadrilateral has a margin, over the background or past a fold (see the header): the
+// quadrilateral without it, whose texels take the source's own key; those of the whole outside it, the key with
 // MARGIN_KEY set.
 struct Margin {
     bool present;
@@ -581,7 +603,8 @@ bool mirror_footprint(ivec2 source, ivec2 rt_size, out float height, out vec2 c0
             margin.c1 = shared1 ? c1 : centre + inner_right.x * step_x - inner_down.y * step_y;
             margin.c2 = shared2 ? c2 : centre + inner_right.y * step_x + inner_up.y * step_y;
             margin.c3 = shared3 ? c3 : centre - inner_left.y * step_x + inner_up.x * step_y;
-            margin.present = keep_facing_part(margin.c0, margin.c1, margin.c2, margin.c3);
+            bool inner_folded;
+            margin.present = keep_facing_part(margin.c0, margin.c1, margin.c2, margin.c3, inner_folded);
         }
 #endif
         if (!shared0) c0 = centre - left.x * step_x - down.x * step_y;
@@ -590,7 +613,20 @@ bool mirror_footprint(ivec2 source, ivec2 rt_size, out float height, out vec2 c0
         if (!shared3) c3 = centre - left.y * step_x + up.x * step_y;
 #endif
     }
-    if (!keep_facing_part(c0, c1, c2, c3)) return false;
+    bool folded;
+    if (!keep_facing_part(c0, c1, c2, c3, folded)) return false;
+    if (folded && !margin.present) {
+        // The kept triangle is the inner quadrilateral; the grown one, with the same corner twice,
+        // the whole.
+        margin = Margin(true, c0, c1, c2, c3);
+        if (c2 == c3) {
+            grow_triangle(c0, c1, c2, FOLD_MARGIN);
+            c3 = c2;
+        } else {
+            grow_triangle(c1, c2, c3, FOLD_MARGIN);
+            c0 = c1;
+        }
+    }
     vec2 lowest = min(min(c0, c1), min(c2, c3)), highest = max(max(c0, c1), max(c2, c3));
     return all(lessThan(lowest, vec2(rt_size))) && all(greaterThan(highest, vec2(0.0)));
 }

@@ -1,12 +1,15 @@
 """The dump's mirrored quadrilaterals (sspr/quads.py) are the ones Project wrote with: every texel a
 source won lies in that source's quadrilateral, the exact encoding's least height is its winner's
-own, and every corner lies within the reach the mirror math (numpy, from the dumped depth) gives
-around the source's image."""
+own, and every corner of a quadrilateral without its margin lies within the reach the mirror math
+(numpy, from the dumped depth) gives around the source's image."""
+
+import re
 
 import numpy as np
 import pytest
 from mirror_math import footprint_reach, source_images
 
+from sspr_gl import resources
 from sspr_gl.params import ENCODINGS
 from sspr_gl.tools import metrics
 
@@ -66,9 +69,18 @@ def test_every_corner_lies_within_reach_of_the_mirror_math_image(renderers, scen
     images, _ = source_images(buffers, frame.params, frame.view.plane_y, frame.view.camera.forward[1])
     covering = buffers["quad_covers"]
     reach = footprint_reach(images)[covering]
-    apart = np.linalg.norm(buffers["quads"][covering] - images[covering][:, None, :], axis=-1).max(axis=-1)
-    assert covering.sum() > 100 and np.isfinite(apart).all()
-    assert (apart <= reach + 1e-3).all()
+
+    def apart(corners):
+        return np.linalg.norm(corners[covering] - images[covering][:, None, :], axis=-1).max(axis=-1)
+
+    inner, whole = apart(buffers["inner_quads"]), apart(buffers["quads"])
+    assert covering.sum() > 100 and np.isfinite(whole).all()
+    assert (inner <= reach + 1e-3).all()
+    # A fold's margin is its triangle grown about the incentre (inside the triangle, so within
+    # reach) at most FOLD_MARGIN_MOST_SCALE times: its corners stay within 1 + 2 x that reaches.
+    most_scale = float(re.search(r"FOLD_MARGIN_MOST_SCALE = ([0-9.]+);",
+                                 (resources.glsl_dir() / "sspr_mirror.glsl").read_text()).group(1))
+    assert (whole <= (1.0 + 2.0 * most_scale) * reach + 1e-3).all()
     assert not buffers["quads"][~covering].any() and not buffers["source_height"][~covering].any()
 
 
@@ -83,12 +95,15 @@ def cross_to(corners, points):
     return cross, rounding[..., None]
 
 
+# Margins of both kinds: arcade's thin columns over the sky (and others behind them in the mirror),
+# dense's balls and tori, whose quadrilaterals the mirror's own silhouettes fold.
+@pytest.mark.parametrize("scene_name", ["arcade", "dense"])
 @pytest.mark.parametrize("encoding", ENCODINGS)
-def test_a_margin_wins_only_where_no_source_covers_the_texel_without_one(renderers, encoding):
+def test_a_margin_wins_only_where_no_source_covers_the_texel_without_one(renderers, scene_name, encoding):
     """A margin's key is above every other key, so a texel some source covers by more than its
     margin (its inner quadrilateral) is never won by a margin, and where no margin won, the
     winner's inner quadrilateral holds the texel."""
-    renderer = renderers("arcade")  # thin columns over the sky, and others behind them in the mirror
+    renderer = renderers(scene_name)
     params = renderer.scene.params.replace(encoding=encoding, **metrics.NOTHING_HIDDEN)
     buffers = renderer.render((640, 360), params, dump=True).buffers
     won_by_margin = buffers["margin"]

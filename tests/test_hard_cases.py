@@ -103,10 +103,11 @@ def test_a_slanted_silhouette_is_placed_between_its_samples(ctx, results, encodi
 @pytest.mark.parametrize("encoding", ENCODINGS)
 def test_a_folded_texel_keeps_the_part_that_faces_the_mirror(results, encoding):
     """Balls seen from above: where the mirror's own silhouette of a ball runs through a source
-    texel, the part of its quadrilateral that faces the mirror still covers what the main view saw
-    up to that silhouette. (Culling such a quadrilateral whole left those texels empty: 5.9 dB under
-    the ceiling, against 2.6 with the facing part kept, on llvmpipe.)"""
-    assert results["balls: the mirror's own silhouettes", encoding]["gap_db"] <= 4.0
+    texel, the part of its quadrilateral that faces the mirror, with its margin, still covers what
+    the main view saw up to that silhouette. (Culling such a quadrilateral whole left those texels
+    empty: 5.9 dB under the ceiling, against 2.6 with the facing part kept and 1.4 over it with
+    the margin, on llvmpipe.)"""
+    assert results["balls: the mirror's own silhouettes", encoding]["gap_db"] <= 0.0
 
 
 @pytest.mark.parametrize("encoding", ENCODINGS)
