@@ -19,7 +19,10 @@
 // of a flat, camera-facing patch where it continues on neither. Of a quadrilateral the mirror's
 // own silhouette folds, the part that faces the mirror covers (keep_facing_part); that triangle is
 // a chord inside the silhouette's curve, so it misses the texels just past it, which the main view
-// saw, and its margin (below) reaches FOLD_MARGIN further. Reading the colour of the covering
+// saw, and its margin (below) reaches FOLD_MARGIN further. Where two surfaces meet (a silhouette,
+// the mirror's silhouette where the next quadrilateral turns away) each side is placed from its
+// own samples, and a texel centre between them may be missed by hundredths of a texel: every other
+// quadrilateral without a margin has one of CRACK_MARGIN. Reading the colour of the covering
 // source is then reading the main image where the exact inverse mapping lands, to the texel: what
 // the metrics' ceiling does.
 //
@@ -351,20 +354,61 @@ bool keep_facing_part(inout vec2 c0, inout vec2 c1, inout vec2 c2, inout vec2 c3
 
 // How far a folded quadrilateral's margin reaches past its triangle, in target texels, and how many
 // times its size the triangle may grow to: a sliver's sharp corners would otherwise run far off.
-// Both measured (docs/design.md, Folds).
+// How far every other quadrilateral's margin reaches past its sides (CRACK_MARGIN: see the header).
+// All measured (docs/design.md, Folds and Cracks).
 const float FOLD_MARGIN = 0.2;
 const float FOLD_MARGIN_MOST_SCALE = 10.0;
+const float CRACK_MARGIN = 0.1;
+
+// How far from its image `centre` a source's quadrilateral may reach: twice its farthest
+// neighbour's image (a whole step each way, each no longer than that: the corners' rules in the
+// header), a texel where no neighbour is geometry.
+float footprint_reach(vec2 centre, vec4 n00, vec4 n10, vec4 n20, vec4 n01, vec4 n21, vec4 n02, vec4 n12, vec4 n22) {
+    float farthest = 0.0;
+    farthest = max(farthest, n00.w > 0.5 ? distance(n00.xy, centre) : 0.0);
+    farthest = max(farthest, n10.w > 0.5 ? distance(n10.xy, centre) : 0.0);
+    farthest = max(farthest, n20.w > 0.5 ? distance(n20.xy, centre) : 0.0);
+    farthest = max(farthest, n01.w > 0.5 ? distance(n01.xy, centre) : 0.0);
+    farthest = max(farthest, n21.w > 0.5 ? distance(n21.xy, centre) : 0.0);
+    farthest = max(farthest, n02.w > 0.5 ? distance(n02.xy, centre) : 0.0);
+    farthest = max(farthest, n12.w > 0.5 ? distance(n12.xy, centre) : 0.0);
+    farthest = max(farthest, n22.w > 0.5 ? distance(n22.xy, centre) : 0.0);
+    return farthest > 0.0 ? 2.0 * farthest : 1.0;
+}
 
 // The triangle a, b, c grown about its incentre so that each side moves `by` outward, or as far as
-// FOLD_MARGIN_MOST_SCALE lets it.
-void grow_triangle(inout vec2 a, inout vec2 b, inout vec2 c, float by) {
+// FOLD_MARGIN_MOST_SCALE lets it and its corners stay within `reach` of the source's image.
+void grow_triangle(inout vec2 a, inout vec2 b, inout vec2 c, float by, vec2 image, float reach) {
     float la = length(b - c), lb = length(c - a), lc = length(a - b), perimeter = la + lb + lc;
     float inradius = abs(cross2(b - a, c - a)) / perimeter;
     vec2 incentre = (la * a + lb * b + lc * c) / perimeter;
-    float scale = min(1.0 + by / inradius, FOLD_MARGIN_MOST_SCALE);
+    float farthest_corner = max(max(length(a - incentre), length(b - incentre)), length(c - incentre));
+    float within_reach = max(1.0, (reach - length(incentre - image)) / farthest_corner);
+    float scale = min(min(1.0 + by / inradius, FOLD_MARGIN_MOST_SCALE), within_reach);
     a = incentre + scale * (a - incentre);
     b = incentre + scale * (b - incentre);
     c = incentre + scale * (c - incentre);
+}
+
+// The outward normal of the side from a to b (outside is left of each side: negative area).
+vec2 outward(vec2 a, vec2 b) {
+    vec2 along = normalize(b - a);
+    return vec2(-along.y, along.x);
+}
+
+// The corner between sides of outward normals n and m, moved so that both sides move `by` outward
+// (the miter; at a corner sharper than about 170 degrees it moves less).
+vec2 mitred(vec2 corner, vec2 n, vec2 m, float by) {
+    return corner + by * (n + m) / max(1.0 + dot(n, m), 0.1);
+}
+
+// The quadrilateral (facing the mirror, so convex) with each side moved `by` outward.
+void grow_quadrilateral(inout vec2 c0, inout vec2 c1, inout vec2 c2, inout vec2 c3, float by) {
+    vec2 n0 = outward(c0, c1), n1 = outward(c1, c2), n2 = outward(c2, c3), n3 = outward(c3, c0);
+    c0 = mitred(c0, n3, n0, by);
+    c1 = mitred(c1, n0, n1, by);
+    c2 = mitred(c2, n1, n2, by);
+    c3 = mitred(c3, n2, n3, by);
 }
 
 // Whether the point a source samples reflects something: it stands off the plane (at or under it
@@ -615,16 +659,21 @@ bool mirror_footprint(ivec2 source, ivec2 rt_size, out float height, out vec2 c0
     }
     bool folded;
     if (!keep_facing_part(c0, c1, c2, c3, folded)) return false;
-    if (folded && !margin.present) {
-        // The kept triangle is the inner quadrilateral; the grown one, with the same corner twice,
-        // the whole.
+    if (!margin.present) {
+        // What it covers is the inner quadrilateral; grown, the whole (a fold's triangle keeps its
+        // corner twice).
         margin = Margin(true, c0, c1, c2, c3);
-        if (c2 == c3) {
-            grow_triangle(c0, c1, c2, FOLD_MARGIN);
-            c3 = c2;
+        if (!folded) {
+            grow_quadrilateral(c0, c1, c2, c3, CRACK_MARGIN);
         } else {
-            grow_triangle(c1, c2, c3, FOLD_MARGIN);
-            c0 = c1;
+            float reach = footprint_reach(centre, n00, n10, n20, n01, n21, n02, n12, n22);
+            if (c2 == c3) {
+                grow_triangle(c0, c1, c2, FOLD_MARGIN, centre, reach);
+                c3 = c2;
+            } else {
+                grow_triangle(c1, c2, c3, FOLD_MARGIN, centre, reach);
+                c0 = c1;
+            }
         }
     }
     vec2 lowest = min(min(c0, c1), min(c2, c3)), highest = max(max(c0, c1), max(c2, c3));

@@ -95,8 +95,8 @@ def cross_to(corners, points):
     return cross, rounding[..., None]
 
 
-# Margins of both kinds: arcade's thin columns over the sky (and others behind them in the mirror),
-# dense's balls and tori, whose quadrilaterals the mirror's own silhouettes fold.
+# Margins of every kind: arcade's thin columns over the sky (and others behind them in the mirror),
+# dense's balls and tori, whose quadrilaterals the mirror's own silhouettes fold, and cracks everywhere.
 @pytest.mark.parametrize("scene_name", ["arcade", "dense"])
 @pytest.mark.parametrize("encoding", ENCODINGS)
 def test_a_margin_wins_only_where_no_source_covers_the_texel_without_one(renderers, scene_name, encoding):
