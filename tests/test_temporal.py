@@ -21,6 +21,7 @@ from sspr_gl.passes import sspr
 from sspr_gl.passes.compute import ShaderVariants
 from sspr_gl.passes.sspr.resolve import CENTRES, ResolvePass, Sampling
 from sspr_gl.passes.sspr.targets import MOTION_OFF_SCREEN
+from sspr_gl.passes.sspr import temporal
 from sspr_gl.passes.sspr.temporal import CUT_DEGREES, History, sample_offset
 from sspr_gl.scene.loader import load_scene_text
 from sspr_gl.tools import metrics, motion
@@ -222,15 +223,11 @@ def test_an_upsampling_history_drops_a_moved_objects_ghost_by_the_second_frame(r
     assert (np.abs(after - fresh).max(axis=-1)[changed] > 0.1).mean() < 0.01
 
 
-# Known defect, not yet found: since the fold's and the cracks' margins changed which texels the
-# box's reflection fills, the two differ by one 8-bit step at 4 to 13 pixels of the dolly's last
-# two frames at RT scale 4 (the variants' own code, not the margins: each reads the same RT).
-@pytest.mark.parametrize("rt_scale", [1, pytest.param(4, marks=pytest.mark.xfail(
-    strict=True, reason="ON_SAMPLES and the general pass differ by one 8-bit step at a few pixels"))])
+@pytest.mark.parametrize("rt_scale", [1, 4])
 def test_a_history_on_its_samples_blends_as_the_general_pass_does(ctx, rt_scale, monkeypatch):
     """With every pixel on its texel's sample (a history at the RT's size, its grid unmoved) the
     pass compiles to read each texel once and directly (ON_SAMPLES): frames the same, bit for
-    bit, as the general pass's along a dolly."""
+    bit, as the general pass's (with its uniforms) along a dolly."""
     compiled = []
     general = ShaderVariants.__call__
 
@@ -245,10 +242,10 @@ def test_a_history_on_its_samples_blends_as_the_general_pass_does(ctx, rt_scale,
     monkeypatch.setattr(ShaderVariants, "__call__", recorded)
     on_samples = frames()
     assert 1 in compiled
-    monkeypatch.setattr(ShaderVariants, "__call__",
-                        lambda self, defines: general(self, {**defines, "ON_SAMPLES": 0} if "ON_SAMPLES" in defines
-                                                      else defines))
+    compiled.clear()
+    monkeypatch.setattr(temporal, "every_pixel_on_its_sample", lambda targets, shift: False)
     everywhere = frames()
+    assert 1 not in compiled
     assert all(np.array_equal(a, b) for a, b in zip(on_samples, everywhere, strict=True))
 
 

@@ -132,6 +132,12 @@ class History:
         self.frames = 0
 
 
+def every_pixel_on_its_sample(targets: SSPRTargets, shift: tuple[float, float]) -> bool:
+    """Whether each history pixel lies on its texel's sample (a history at the RT's size, its grid
+    unmoved): the shader then compiles with ON_SAMPLES, reads less, and needs no spread."""
+    return targets.layout.history == targets.size and not any(shift)
+
+
 class TemporalPass:
     shader_file = "sspr_temporal.comp"
 
@@ -143,8 +149,7 @@ class TemporalPass:
         """Blend into targets.blended and swap it with targets.history. With no previous view the
         blend is this frame's reflection alone."""
         shift = sampling.target_shift(targets.size, frame.size)
-        # Every pixel on its texel's sample: the shader reads less, and needs no spread.
-        on_samples = targets.layout.history == targets.size and not any(shift)
+        on_samples = every_pixel_on_its_sample(targets, shift)
         # It reads no projection buffer and no source's sample: the layout compiles nothing in it.
         shader = self.shaders({"RECORD_REJECTION": int(targets.rejection is not None), "ON_SAMPLES": int(on_samples)})
         set_uniforms(shader, {
