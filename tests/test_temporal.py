@@ -19,9 +19,9 @@ from sspr_gl.gl.memory import held_memory
 from sspr_gl.params import COLOR_READS, SPECS
 from sspr_gl.passes import sspr
 from sspr_gl.passes.compute import ShaderVariants
+from sspr_gl.passes.sspr import temporal
 from sspr_gl.passes.sspr.resolve import CENTRES, ResolvePass, Sampling
 from sspr_gl.passes.sspr.targets import MOTION_OFF_SCREEN
-from sspr_gl.passes.sspr import temporal
 from sspr_gl.passes.sspr.temporal import CUT_DEGREES, History, sample_offset
 from sspr_gl.scene.loader import load_scene_text
 from sspr_gl.tools import metrics, motion
