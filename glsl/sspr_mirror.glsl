@@ -358,7 +358,7 @@ bool keep_facing_part(inout vec2 c0, inout vec2 c1, inout vec2 c2, inout vec2 c3
 // All measured (docs/design.md, Folds and Cracks).
 const float FOLD_MARGIN = 0.2;
 const float FOLD_MARGIN_MOST_SCALE = 10.0;
-const float CRACK_MARGIN = 0.1;
+const float CRACK_MARGIN = 0.02;
 
 // How far from its image `centre` a source's quadrilateral may reach: twice its farthest
 // neighbour's image (a whole step each way, each no longer than that: the corners' rules in the
