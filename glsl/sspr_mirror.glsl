@@ -334,15 +334,14 @@ float side_reach(vec4 self, vec4 neighbour) {
 // texels. One the mirror's own silhouette of a curved surface runs through (the fold, where the
 // surface turns away) is folded: part of it faces the mirror and reaches the silhouette, part
 // does not. It keeps the triangle of its corners that faces the mirror most, as a quadrilateral
-// with one corner twice (c2 == c3 or c0 == c1: `folded`): culled whole, it leaves empty the
-// texels between the last quadrilateral that faces the mirror and the silhouette, which the main
-// view saw. False where no triangle faces it.
-bool keep_facing_part(inout vec2 c0, inout vec2 c1, inout vec2 c2, inout vec2 c3, out bool folded) {
+// with one corner twice (c2 == c3 or c0 == c1, which no quadrilateral that faces the mirror whole
+// has: its every triangle has an area): culled whole, it leaves empty the texels between the last
+// quadrilateral that faces the mirror and the silhouette, which the main view saw. False where no
+// triangle faces it.
+bool keep_facing_part(inout vec2 c0, inout vec2 c1, inout vec2 c2, inout vec2 c3) {
     float a012 = cross2(c1 - c0, c2 - c0), a023 = cross2(c2 - c0, c3 - c0);
     float a013 = cross2(c1 - c0, c3 - c0), a123 = cross2(c2 - c1, c3 - c1);
-    folded = false;
     if (max(max(a012, a023), max(a013, a123)) < 0.0) return true;
-    folded = true;
     float most = min(min(a012, a023), min(a013, a123));
     if (most >= 0.0) return false;
     if (most == a012) c3 = c2;
@@ -463,9 +462,10 @@ bool source_image(ivec2 source, ivec2 rt_size, ivec2 full_size, out vec4 ndc_poi
 #define DEFER_EDGES 0
 #endif
 
-// Where a quadrilateral has a margin, over the background or past a fold (see the header): the
-// quadrilateral without it, whose texels take the source's own key; those of the whole outside it, the key with
-// MARGIN_KEY set.
+// A quadrilateral's margin (see the header): the quadrilateral without it, whose texels take the
+// source's own key; those of the whole outside it, the key with MARGIN_KEY set. Every
+// quadrilateral that covers anything has one (over the background, past a fold, or the cracks');
+// `present` says, inside mirror_footprint, whether one has been placed yet.
 struct Margin {
     bool present;
     vec2 c0, c1, c2, c3;
@@ -477,7 +477,7 @@ const float MARGIN_START = 0.25;
 // The key a source covering the texel centre `point` writes there: `key`, or with MARGIN_KEY set
 // where the point lies in the source's margin.
 uint texel_key(uint key, Margin margin, vec2 point) {
-    return margin.present && !covers(margin.c0, margin.c1, margin.c2, margin.c3, point) ? key | MARGIN_KEY : key;
+    return covers(margin.c0, margin.c1, margin.c2, margin.c3, point) ? key : key | MARGIN_KEY;
 }
 
 // False where the source reflects nothing: background, at or under the plane, an image behind the
@@ -647,8 +647,7 @@ bool mirror_footprint(ivec2 source, ivec2 rt_size, out float height, out vec2 c0
             margin.c1 = shared1 ? c1 : centre + inner_right.x * step_x - inner_down.y * step_y;
             margin.c2 = shared2 ? c2 : centre + inner_right.y * step_x + inner_up.y * step_y;
             margin.c3 = shared3 ? c3 : centre - inner_left.y * step_x + inner_up.x * step_y;
-            bool inner_folded;
-            margin.present = keep_facing_part(margin.c0, margin.c1, margin.c2, margin.c3, inner_folded);
+            margin.present = keep_facing_part(margin.c0, margin.c1, margin.c2, margin.c3);
         }
 #endif
         if (!shared0) c0 = centre - left.x * step_x - down.x * step_y;
@@ -657,13 +656,12 @@ bool mirror_footprint(ivec2 source, ivec2 rt_size, out float height, out vec2 c0
         if (!shared3) c3 = centre - left.y * step_x + up.x * step_y;
 #endif
     }
-    bool folded;
-    if (!keep_facing_part(c0, c1, c2, c3, folded)) return false;
+    if (!keep_facing_part(c0, c1, c2, c3)) return false;
     if (!margin.present) {
         // What it covers is the inner quadrilateral; grown, the whole (a fold's triangle keeps its
         // corner twice).
         margin = Margin(true, c0, c1, c2, c3);
-        if (!folded) {
+        if (c2 != c3 && c0 != c1) {
             grow_quadrilateral(c0, c1, c2, c3, CRACK_MARGIN);
         } else {
             float reach = footprint_reach(centre, n00, n10, n20, n01, n21, n02, n12, n22);

@@ -9,9 +9,9 @@ layout(local_size_x = LIST_GROUP_SIZE) in;
 
 // Per source, row by row: covers (1 or 0), its height above the plane, its corners (x, y) in
 // target texels in the order (-,-), (+,-), (+,+), (-,+) of source x and y, whether it has a
-// margin (1 or 0), and the corners of the quadrilateral without it (its own where it has none);
-// all 0 where it covers nothing (the pass makes the buffer zero: a source not listed writes
-// nothing).
+// margin (1 or 0: since the cracks' margin, 1 wherever it covers), and the corners of the
+// quadrilateral without it; all 0 where it covers nothing (the pass makes the buffer zero: a
+// source not listed writes nothing).
 layout(std430, binding = STORAGE_QUADS) writeonly buffer Quads { float quads[]; };
 
 void main() {
@@ -23,12 +23,6 @@ void main() {
     bool at_edge;  // never: it is compiled without DEFER_EDGES
     int first = (source.y * rt_size.x + source.x) * VALUES_PER_SOURCE;
     if (!mirror_footprint(source, rt_size, height, c0, c1, c2, c3, margin, at_edge)) return;
-    if (!margin.present) {
-        margin.c0 = c0;
-        margin.c1 = c1;
-        margin.c2 = c2;
-        margin.c3 = c3;
-    }
     float[VALUES_PER_SOURCE] values = float[VALUES_PER_SOURCE](
         1.0, height, c0.x, c0.y, c1.x, c1.y, c2.x, c2.y, c3.x, c3.y, float(margin.present),
         margin.c0.x, margin.c0.y, margin.c1.x, margin.c1.y, margin.c2.x, margin.c2.y, margin.c3.x, margin.c3.y);
