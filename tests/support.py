@@ -3,15 +3,24 @@ objects, and the scenes several tests build on. Tests import from here, never fr
 
 import contextlib
 import io
+import re
 import subprocess
 import sys
 
 import moderngl
 import numpy as np
 
-from sspr_gl import cli
+from sspr_gl import cli, resources
 from sspr_gl.frame import Renderer
 from sspr_gl.scene import load_scene
+
+
+def glsl_constant(file: str, name: str) -> float:
+    """The value of `const float NAME = ...;` in glsl/`file`: what a test checks a Python twin or a
+    bound against."""
+    match = re.search(rf"\b{name} = ([0-9.]+);", (resources.glsl_dir() / file).read_text())
+    assert match, f"no constant {name} in {file}"
+    return float(match.group(1))
 
 
 def run_sspr(*args, cwd=None, env=None, timeout=120):

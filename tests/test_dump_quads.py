@@ -3,13 +3,11 @@ source won lies in that source's quadrilateral, the exact encoding's least heigh
 own, and every corner of a quadrilateral without its margin lies within the reach the mirror math
 (numpy, from the dumped depth) gives around the source's image."""
 
-import re
-
 import numpy as np
 import pytest
 from mirror_math import footprint_reach, source_images
+from support import glsl_constant
 
-from sspr_gl import resources
 from sspr_gl.params import ENCODINGS
 from sspr_gl.tools import metrics
 
@@ -78,8 +76,7 @@ def test_every_corner_lies_within_reach_of_the_mirror_math_image(renderers, scen
     assert (inner <= reach + 1e-3).all()
     # A fold's margin is its triangle grown about the incentre (inside the triangle, so within
     # reach) at most FOLD_MARGIN_MOST_SCALE times: its corners stay within 1 + 2 x that reaches.
-    most_scale = float(re.search(r"FOLD_MARGIN_MOST_SCALE = ([0-9.]+);",
-                                 (resources.glsl_dir() / "sspr_mirror.glsl").read_text()).group(1))
+    most_scale = glsl_constant("sspr_mirror.glsl", "FOLD_MARGIN_MOST_SCALE")
     assert (whole <= (1.0 + 2.0 * most_scale) * reach + 1e-3).all()
     assert not buffers["quads"][~covering].any() and not buffers["source_height"][~covering].any()
 

@@ -3,7 +3,6 @@ a resize and a parameter change drop it, a moved object's ghost goes within a fe
 flicker metric reads what it claims, and no valid parameters give NaN."""
 
 import math
-import re
 import textwrap
 
 import numpy as np
@@ -11,9 +10,8 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 from mirror_math import mirror, project, rt_sources
-from support import BOX_SCENE, record_gpu_objects
+from support import BOX_SCENE, glsl_constant, record_gpu_objects
 
-from sspr_gl import resources
 from sspr_gl.frame import Renderer
 from sspr_gl.gl.memory import held_memory
 from sspr_gl.params import COLOR_READS, SPECS
@@ -134,8 +132,7 @@ def test_resolve_writes_where_each_texels_point_was_in_the_last_frame(renderer, 
 
 
 def test_clear_fills_the_motion_with_the_shaders_off_screen_value():
-    off_screen = re.search(r"MOTION_OFF_SCREEN = ([0-9.]+);", (resources.glsl_dir() / "sspr_motion.glsl").read_text())
-    assert float(off_screen.group(1)) == MOTION_OFF_SCREEN
+    assert glsl_constant("sspr_motion.glsl", "MOTION_OFF_SCREEN") == MOTION_OFF_SCREEN
 
 
 def test_an_upsampling_history_of_a_still_camera_converges_to_the_frame_upsampled(renderer):
