@@ -465,11 +465,17 @@ bool source_image(ivec2 source, ivec2 rt_size, ivec2 full_size, out vec4 ndc_poi
 // A quadrilateral's margin (see the header): the quadrilateral without it, whose texels take the
 // source's own key; those of the whole outside it, the key with MARGIN_KEY set. Every
 // quadrilateral that covers anything has one (over the background, past a fold, or the cracks');
-// `present` says, inside mirror_footprint, whether one has been placed yet.
+// `kind` says which, and inside mirror_footprint whether one has been placed yet.
 struct Margin {
-    bool present;
+    int kind;
     vec2 c0, c1, c2, c3;
 };
+// What a margin is for (the dump's quad_margin): none placed yet, the cracks', over the background
+// past a silhouette's line, past a fold.
+const int NO_MARGIN = 0;
+const int MARGIN_CRACKS = 1;
+const int MARGIN_SILHOUETTE = 2;
+const int MARGIN_FOLD = 3;
 
 // How far past the walk's line a margin starts, in steps.
 const float MARGIN_START = 0.25;
@@ -487,7 +493,7 @@ uint texel_key(uint key, Margin margin, vec2 point) {
 bool mirror_footprint(ivec2 source, ivec2 rt_size, out float height, out vec2 c0, out vec2 c1, out vec2 c2,
                       out vec2 c3, out Margin margin, out bool at_edge) {
     at_edge = false;
-    margin.present = false;
+    margin.kind = NO_MARGIN;
     if (any(greaterThanEqual(source, rt_size))) return false;
     ivec2 full_size = textureSize(scene_depth, 0);
     ivec2 low = sampled_texel(source - 1, rt_size, full_size);
@@ -631,23 +637,23 @@ bool mirror_footprint(ivec2 source, ivec2 rt_size, out float height, out vec2 c0
             imageStore(walk_reach, source, vec4(kept, 0.0, 0.0));
 #endif
 #endif
-            margin.present = kept.x < 0.0;
+            margin.kind = kept.x < 0.0 ? MARGIN_SILHOUETTE : NO_MARGIN;
             inner_reach = -kept;
             // A margin's reach is half way wherever the walk's line was short of it, else the line.
-            vec2 side = margin.present ? max(inner_reach, vec2(HALF_WAY)) : kept;
+            vec2 side = margin.kind == MARGIN_SILHOUETTE ? max(inner_reach, vec2(HALF_WAY)) : kept;
             if (hiding == 0) right = side;
             else if (hiding == 1) left = side;
             else if (hiding == 2) up = side;
             else down = side;
         }
-        if (margin.present) {
+        if (margin.kind == MARGIN_SILHOUETTE) {
             vec2 inner_right = hiding == 0 ? inner_reach : right, inner_left = hiding == 1 ? inner_reach : left;
             vec2 inner_up = hiding == 2 ? inner_reach : up, inner_down = hiding == 3 ? inner_reach : down;
             margin.c0 = shared0 ? c0 : centre - inner_left.x * step_x - inner_down.x * step_y;
             margin.c1 = shared1 ? c1 : centre + inner_right.x * step_x - inner_down.y * step_y;
             margin.c2 = shared2 ? c2 : centre + inner_right.y * step_x + inner_up.y * step_y;
             margin.c3 = shared3 ? c3 : centre - inner_left.y * step_x + inner_up.x * step_y;
-            margin.present = keep_facing_part(margin.c0, margin.c1, margin.c2, margin.c3);
+            if (!keep_facing_part(margin.c0, margin.c1, margin.c2, margin.c3)) margin.kind = NO_MARGIN;
         }
 #endif
         if (!shared0) c0 = centre - left.x * step_x - down.x * step_y;
@@ -657,11 +663,11 @@ bool mirror_footprint(ivec2 source, ivec2 rt_size, out float height, out vec2 c0
 #endif
     }
     if (!keep_facing_part(c0, c1, c2, c3)) return false;
-    if (!margin.present) {
+    if (margin.kind == NO_MARGIN) {
         // What it covers is the inner quadrilateral; grown, the whole (a fold's triangle keeps its
         // corner twice).
-        margin = Margin(true, c0, c1, c2, c3);
-        if (c2 != c3 && c0 != c1) {
+        margin = Margin(c2 != c3 && c0 != c1 ? MARGIN_CRACKS : MARGIN_FOLD, c0, c1, c2, c3);
+        if (margin.kind == MARGIN_CRACKS) {
             grow_quadrilateral(c0, c1, c2, c3, CRACK_MARGIN);
         } else {
             float reach = footprint_reach(centre, n00, n10, n20, n01, n21, n02, n12, n22);

@@ -16,7 +16,7 @@ from sspr_gl.scene import load_scene
 
 
 def glsl_constant(file: str, name: str) -> float:
-    """The value of `const float NAME = ...;` in glsl/`file`: what a test checks a Python twin or a
+    """The value of `const <type> NAME = ...;` in glsl/`file`: what a test checks a Python twin or a
     bound against."""
     match = re.search(rf"\b{name} = ([0-9.]+);", (resources.glsl_dir() / file).read_text())
     assert match, f"no constant {name} in {file}"

@@ -39,7 +39,7 @@ def test_render_writes_images_record_and_dump(tmp_path):
                 "reflection": ("float32", (16, 24, 4)), "view": ("float32", (4, 4)),
                 "proj": ("float32", (4, 4)), "plane_y": ("float32", ()), "rt_size": ("int32", (2,)),
                 "quads": ("float32", (16, 24, 4, 2)), "quad_covers": ("bool", (16, 24)),
-                "quad_margin": ("bool", (16, 24)), "inner_quads": ("float32", (16, 24, 4, 2)),
+                "quad_margin": ("uint8", (16, 24)), "inner_quads": ("float32", (16, 24, 4, 2)),
                 "source_height": ("float32", (16, 24)), "listed_source": ("bool", (16, 24)),
                 "shown_source": ("int32", (16, 24, 2)), "sources_header": ("uint32", (2, 4)),
                 "edge_source": ("bool", (16, 24)),

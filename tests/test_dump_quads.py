@@ -105,9 +105,11 @@ def test_a_margin_wins_only_where_no_source_covers_the_texel_without_one(rendere
     buffers = renderer.render((640, 360), params, dump=True).buffers
     won_by_margin = buffers["margin"]
     ys, xs = np.nonzero(won_by_margin)
-    assert buffers["quad_margin"].sum() > 200 and xs.size > 3
-    source = buffers["source"][ys, xs]
-    assert buffers["quad_margin"][source[:, 1], source[:, 0]].all()
+    kinds = {kind: int(np.count_nonzero(buffers["quad_margin"] == glsl_constant("sspr_mirror.glsl", kind)))
+             for kind in ("MARGIN_CRACKS", "MARGIN_SILHOUETTE", "MARGIN_FOLD")}
+    assert min(kinds.values()) > 20 and xs.size > 3, kinds
+    # Every quadrilateral that covers has a margin of one kind, and none that does not.
+    np.testing.assert_array_equal(buffers["quad_margin"] > 0, buffers["quad_covers"])
     centres = np.stack([xs + 0.5, ys + 0.5], axis=-1).astype(np.float64)
     inner = buffers["inner_quads"][buffers["quad_covers"]].astype(np.float64)
     for chunk in np.array_split(inner, max(1, len(inner) // 2000)):

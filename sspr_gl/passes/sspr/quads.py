@@ -4,8 +4,8 @@ Reads: what Pick reads of Project's inputs and outputs (the full-size scene dept
        walk's reach where Project kept it; the view and parameters as Project's uniforms).
 Writes: a storage buffer made for one read-back and released: per source, whether its mirrored
         quadrilateral covers anything, its height above the plane, the quadrilateral's corners in
-        target texels, and whether it has a margin and the corners without it, exactly as Project
-        placed them.
+        target texels, and its margin's kind and the corners without it, exactly as Project placed
+        them.
 """
 
 import moderngl
@@ -16,7 +16,7 @@ from ..targets import FrameTargets
 from .project import Dispatch, ProjectPass
 from .targets import EVERY_SOURCE, SSPRTargets
 
-VALUES_PER_SOURCE = 19  # covers, height, four corners, has a margin, four inner corners (glsl/sspr_quads.comp)
+VALUES_PER_SOURCE = 19  # covers, height, four corners, the margin's kind, four inner corners (glsl/sspr_quads.comp)
 
 
 class QuadsPass(ProjectPass):
@@ -40,5 +40,5 @@ class QuadsPass(ProjectPass):
             buffer.release()
         return {"quad_covers": values[..., 0] > 0.5, "source_height": values[..., 1].copy(),
                 "quads": values[..., 2:10].reshape(height, width, 4, 2).copy(),
-                "quad_margin": values[..., 10] > 0.5,
+                "quad_margin": np.rint(values[..., 10]).astype(np.uint8),
                 "inner_quads": values[..., 11:].reshape(height, width, 4, 2).copy()}
