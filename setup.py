@@ -7,4 +7,7 @@ sspr_gl.scenes (pyproject.toml maps the folders), so that an installed sspr find
 
 from setuptools import find_packages, setup
 
-setup(packages=[*find_packages(include=["sspr_gl", "sspr_gl.*"]), "sspr_gl.glsl", "sspr_gl.scenes"])
+# The scenes' data folders are listed too: setuptools warns of any folder of package data that is
+# not a package (each is importable as a namespace package).
+setup(packages=[*find_packages(include=["sspr_gl", "sspr_gl.*"]), "sspr_gl.glsl", "sspr_gl.scenes",
+                *(f"sspr_gl.scenes.{folder}" for folder in ("meshes", "presets", "textures"))])

@@ -5,15 +5,27 @@ from functools import cache
 from importlib.resources import files
 from pathlib import Path
 
+CHECKOUT = Path(__file__).resolve().parent.parent
+
+
+def _shipped(package: str, folder: str) -> Path:
+    """The installed package's folder; run from a checkout that is not installed editable (`python
+    app.py` there, with the wheel or nothing installed), where sspr_gl has no such subpackage, the
+    checkout's own."""
+    try:
+        return Path(str(files(package)))
+    except ModuleNotFoundError:
+        return CHECKOUT / folder
+
 
 @cache
 def glsl_dir() -> Path:
-    return Path(str(files("sspr_gl.glsl")))
+    return _shipped("sspr_gl.glsl", "glsl")
 
 
 @cache
 def scenes_dir() -> Path:
-    return Path(str(files("sspr_gl.scenes")))
+    return _shipped("sspr_gl.scenes", "scenes")
 
 
 def textures_dir() -> Path:

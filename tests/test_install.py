@@ -92,3 +92,15 @@ def test_sspr_view_opens_the_viewer_from_the_installed_package(installed, tmp_pa
     assert done.returncode == 0, done.stderr
     with Image.open(shot) as image:
         assert image.size == (480, 270)
+
+
+def test_a_checkout_runs_with_nothing_installed(tmp_path):
+    """`python app.py` and `python -m sspr_gl` from a checkout find its shaders and scenes without
+    the editable install's mapping of glsl/ and scenes/ (-S: no site, so no .pth file runs; the
+    dependencies come from PYTHONPATH)."""
+    import site
+    env = {**os.environ, "PYTHONPATH": os.pathsep.join(site.getsitepackages())}
+    done = subprocess.run([sys.executable, "-S", "-m", "sspr_gl", "render", "default", "--out", str(tmp_path),
+                           "--size", "64x36"], capture_output=True, text=True, env=env, cwd=ROOT, timeout=300)
+    assert done.returncode == 0, done.stderr
+    assert (tmp_path / "final.png").is_file()

@@ -410,7 +410,8 @@ def _baseline_section(data: dict) -> list[str]:
     lines = ["## Against the bandwidth baseline", "",
              "The baseline pass reads the depth under each RT texel once and writes one uint per texel, at "
              "the same RT size, after each timed SSPR frame; the SSPR's time is all its passes (clear, "
-             "project, pick for the exact encoding, resolve, temporal with a history). The target at RT "
+             "sources, project, pick for the exact encoding, tiles, shown, resolve, temporal with a "
+             "history). The target at RT "
              "scale 1: at most 3 times the baseline.", ""]
     rows = [[row["scene"], _size(row["size"]), row["label"], _size(row["rt_size"]),
              table_number(row["reflection_ms"], 2), table_number(row["beside_ms"][BASELINE], 2),

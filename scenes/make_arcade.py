@@ -1,9 +1,9 @@
-"""Makes the arched walls of scenes/arcade.toml, next to this file:
+"""Makes the arched walls of scenes/arcade.toml, in scenes/meshes/:
 
     arcade.ply        the walls above the columns, with round-arched openings
     arcade_rings.ply  the archivolts round the openings (a second file for a second colour)
 
-    .venv/bin/python scenes/meshes/make_arcade.py
+    .venv/bin/python scenes/make_arcade.py
 
 Primitives cannot cut a round opening, so each wall is a 2D triangulation (x along the wall, y up)
 extruded through its thickness; numpy and trimesh only (shapely, which trimesh's polygon
@@ -101,7 +101,7 @@ def arcade(bays, direction):
 
 
 def main():
-    here = Path(__file__).resolve().parent
+    here = Path(__file__).resolve().parent / "meshes"
     built = [arcade(bays, direction) for bays, direction in ARCADES]
     for name, parts in (("arcade.ply", [w for w, _ in built]), ("arcade_rings.ply", [r for _, r in built])):
         mesh = trimesh.util.concatenate(parts)
