@@ -35,7 +35,7 @@ from . import resources
 from .errors import EXIT_BAD_INPUT, UserError, exit_status
 from .frame import Frame, Renderer
 from .gl.context import BACKEND_VARIABLE, BACKENDS, create_headless_context, renderer_info
-from .output import make_directory, save_npz, unpremultiply, write_outputs, write_png
+from .output import check_writable_directory, make_directory, save_npz, unpremultiply, write_outputs, write_png
 from .preset import load_preset
 from .scene import load_scene
 from .scene.camera import FOV_RANGE
@@ -356,6 +356,8 @@ def run_view(args) -> None:
     if args.screenshot is not None:
         if args.frames is None:
             raise UserError("--screenshot needs --frames")
+        if args.screenshot.suffix.lower() != ".png":
+            raise UserError(f"--screenshot {args.screenshot}: the screenshot is a PNG: give a path ending in .png")
         make_directory(args.screenshot.parent, f"--screenshot {args.screenshot}:")  # before the window opens
     from .viewer.state import ViewerState  # the viewer's modules load glfw and imgui: only for `view`
     from .viewer.window import run
@@ -370,6 +372,7 @@ def run_view(args) -> None:
 
 def run_bench(args) -> None:
     plan = bench.Plan.make(args.scenes, args.sizes, args.quick, args.runs)
+    check_writable_directory(args.out)
     for name in plan.scenes:
         load_scene(name)  # an unknown or broken scene fails now, not an hour in
     ctx = create_headless_context(args.gl_backend)
@@ -383,6 +386,7 @@ def run_bench(args) -> None:
 
 
 def run_hardcases(args) -> None:
+    check_writable_directory(args.out)
     ctx = create_headless_context(args.gl_backend)
     try:
         with report.Interruption() as interruption:
@@ -412,6 +416,7 @@ def run_tune(args) -> None:
     plan = tune.Plan(size=args.size, trials=args.trials, seed=args.seed, search=search,
                      budget_ms=args.budget_ms, budget_fraction=args.budget_fraction,
                      flicker_weight=args.flicker_weight or 0.0)
+    check_writable_directory(args.out)
     ctx = create_headless_context(args.gl_backend)
     try:
         with report.Interruption() as interruption:

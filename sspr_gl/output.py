@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import os
 import signal
+import tempfile
 from collections.abc import Callable, Iterable
 from contextlib import contextmanager
 from pathlib import Path
@@ -49,6 +50,18 @@ def make_directory(directory: Path, flag: str = "--out") -> None:
         directory.mkdir(parents=True, exist_ok=True)
     except OSError as error:
         raise UserError(f"{flag} {directory}: cannot create the directory: {error}") from None
+
+
+def check_writable_directory(directory: Path, flag: str = "--out") -> None:
+    """Make `directory` and write a file in it and remove it, or UserError naming `flag`: what a
+    long run checks before it starts, so that an output it cannot write ends it at once, not when
+    its work is done."""
+    make_directory(directory, flag)
+    try:
+        with tempfile.TemporaryFile(dir=directory):
+            pass
+    except OSError as error:
+        raise UserError(f"{flag} {directory}: cannot write: {error}") from None
 
 
 def write_outputs(directory: Path, outputs: dict[str, Callable[[Path], None]], owned: Iterable[str] = (),

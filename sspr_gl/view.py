@@ -45,13 +45,19 @@ class FrameView:
     def check_float32(self) -> None:
         """Refuse a view whose GPU matrices float32 cannot hold (a near plane or field of view so
         small, or a world so far out, that an entry overflows), before any pass uploads one."""
-        uploaded = {"the projection": self.clip_from_eye, "the mirror": self.mirror_clip_from_ndc,
-                    "the unprojection": self.relative_from_clip, "the plane": np.array([self.plane_y]),
-                    "the height's form": self.height_w_from_ndc}
+        def refuse(what: str):
+            return UserError(f"camera: {what} of this view does not fit in float32 (camera {self.camera}, "
+                             f"plane y = {self.plane_y:g}): bring near, fov_y or the plane into range")
+
+        try:
+            uploaded = {"the projection": self.clip_from_eye, "the mirror": self.mirror_clip_from_ndc,
+                        "the unprojection": self.relative_from_clip, "the plane": np.array([self.plane_y]),
+                        "the height's form": self.height_w_from_ndc}
+        except np.linalg.LinAlgError:  # entries so small that double precision finds it singular
+            raise refuse("the unprojection") from None
         for what, matrix in uploaded.items():
             if not np.all(np.isfinite(matrix)) or np.abs(matrix).max() > FLOAT32_MAX:
-                raise UserError(f"camera: {what} of this view does not fit in float32 (camera {self.camera}, "
-                                f"plane y = {self.plane_y:g}): bring near, fov_y or the plane into range")
+                raise refuse(what)
 
     @property
     def sees_mirror(self) -> bool:

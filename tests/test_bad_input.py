@@ -14,7 +14,7 @@ from PIL import Image
 from support import run_in_process, run_sspr
 
 from sspr_gl.scene import primitives
-from sspr_gl.tools import bench, hardcases
+from sspr_gl.tools import bench, hardcases, tune
 
 SCENE_HEAD = '[camera]\nposition = [0, 1, 5]\ntarget = [0, 0, 0]\n[light]\ndirection = [0, -1, 0]\n'
 
@@ -155,6 +155,27 @@ def test_values_float32_cannot_hold_are_refused_by_key(tmp_path, case):
     refused(code, stderr, "big.toml", *(fragment for fragment in fragments if fragment))
 
 
+@pytest.mark.parametrize("what", ["scene", "mesh"])
+def test_a_path_that_is_there_but_not_a_file_is_named_so(tmp_path, what):
+    folder = tmp_path / "folder.toml"
+    folder.mkdir()
+    scene = tmp_path / "s.toml"
+    scene.write_text(SCENE_HEAD + f'[[objects]]\nname = "m"\nmesh = "{folder}"\n')
+    code, stderr = run_in_process(["render", str(folder if what == "scene" else scene), "--out",
+                                   str(tmp_path / "out"), "--size", "32x24"])
+    refused(code, stderr, "not a regular file", str(folder))
+
+
+def test_a_view_whose_unprojection_double_precision_finds_singular_is_refused(tmp_path):
+    """near = 1e-300 and far = 1e-292 pass the camera's own checks (far / near is 1e8), but the
+    projection's entries are so small that inverting it fails."""
+    scene = tmp_path / "tiny.toml"
+    scene.write_text(SCENE_HEAD.replace("target = [0, 0, 0]\n", "target = [0, 0, 0]\nnear = 1e-300\nfar = 1e-292\n"))
+    code, stderr = run_in_process(["render", str(scene), "--out", str(tmp_path / "out"), "--size", "32x24"])
+    refused(code, stderr, "camera: the unprojection", "does not fit in float32")
+    assert not (tmp_path / "out").exists()
+
+
 def test_a_preset_integer_past_a_float_is_refused_by_key(tmp_path):
     preset = tmp_path / "big.toml"
     preset.write_text(f"[sspr]\nfade_vertical = {'9' * 400}\n")
@@ -173,6 +194,18 @@ def test_toml_nested_past_the_parsers_recursion_is_refused(tmp_path, nested, rol
                "--camera-file": ["tune", "--camera-file", str(deep), "--trials", "1", "--size", "32x24"]}[role]
     code, stderr = run_in_process([*command, "--out", str(tmp_path / "out")])
     refused(code, stderr, "deep.toml", "nested too deeply")
+    assert not (tmp_path / "out").exists()
+
+
+@pytest.mark.parametrize("role", ["scene", "--preset", "--camera-file"])
+def test_a_toml_integer_longer_than_python_converts_is_refused(tmp_path, role):
+    long = tmp_path / "long.toml"
+    long.write_text(f"a = {'1' * 5000}\n")
+    command = {"scene": ["render", str(long), "--size", "32x24"],
+               "--preset": ["render", "--preset", str(long), "--size", "32x24"],
+               "--camera-file": ["tune", "--camera-file", str(long), "--trials", "1", "--size", "32x24"]}[role]
+    code, stderr = run_in_process([*command, "--out", str(tmp_path / "out")])
+    refused(code, stderr, "long.toml", "not valid TOML")
     assert not (tmp_path / "out").exists()
 
 
@@ -238,6 +271,18 @@ def ctrl_c_on_call(monkeypatch, module, name, call_number):
     monkeypatch.setattr(module, name, interrupted)
 
 
+@pytest.mark.parametrize("command", ["bench", "tune", "hardcases"])
+def test_a_long_run_refuses_an_output_it_cannot_write_before_it_starts(tmp_path, monkeypatch, command):
+    for module in (bench, tune, hardcases):
+        monkeypatch.setattr(module, "run", lambda *args: pytest.fail("it ran before checking --out"))
+    blocker = tmp_path / "a_file"
+    blocker.write_text("")
+    args = {"bench": ["--quick", "--scenes", "default"], "tune": ["--trials", "1", "--size", "32x24"],
+            "hardcases": []}[command]
+    code, stderr = run_in_process([command, *args, "--out", str(blocker / "out")])
+    refused(code, stderr, f"--out {blocker / 'out'}", "cannot create")
+
+
 def test_ctrl_c_in_bench_writes_a_report_marked_partial_and_exits_130(tmp_path, monkeypatch):
     ctrl_c_on_call(monkeypatch, bench, "time_frames", 3)
     out = tmp_path / "bench"
@@ -290,3 +335,9 @@ def test_ctrl_c_from_a_terminal_stops_a_bench_subprocess_with_one_line(tmp_path)
 def test_sspr_view_refuses_a_screenshot_without_frames(tmp_path):
     done = run_sspr("view", "--screenshot", "x.png", cwd=tmp_path)
     refused(done.returncode, done.stderr, "--screenshot needs --frames")
+
+
+def test_sspr_view_refuses_a_screenshot_it_would_not_write_as_named(tmp_path):
+    done = run_sspr("view", "--frames", "1", "--screenshot", "x.jpg", cwd=tmp_path)
+    refused(done.returncode, done.stderr, "--screenshot x.jpg", ".png")
+    assert not any(tmp_path.iterdir())

@@ -48,7 +48,7 @@ def resolve_scene_path(name_or_path: str | None) -> Path:
     path = Path(name_or_path)
     if path.suffix == ".toml" or len(path.parts) > 1:
         if not path.is_file():
-            raise UserError(f"{path}: no such scene file")
+            raise UserError(f"{path}: " + ("not a regular file" if path.exists() else "no such scene file"))
         return path
     shipped = resources.scenes_dir() / f"{name_or_path}.toml"
     if not shipped.is_file():
@@ -70,11 +70,7 @@ def load_scene(name_or_path: str | None = None) -> Scene:
 def load_scene_text(text: str, name: str) -> Scene:
     """A scene from TOML text (what a file would hold); `name` stands for the file in messages,
     and mesh paths are relative to the working directory."""
-    try:
-        data = tomllib.loads(text)
-    except tomllib.TOMLDecodeError as error:
-        raise UserError(f"{name}: not valid TOML: {error}") from None
-    return _scene(Table(data, name), Path(name))
+    return _scene(Table(parse_toml(text, name), name), Path(name))
 
 
 def _scene(root: Table, path: Path) -> Scene:
@@ -119,17 +115,25 @@ def _scene(root: Table, path: Path) -> Scene:
     return scene
 
 
+def parse_toml(text: str, where: str) -> dict:
+    """TOML text's top-level table; `where` names it in the one error anything unreadable gives."""
+    try:
+        return tomllib.loads(text)
+    except tomllib.TOMLDecodeError as error:
+        raise UserError(f"{where}: not valid TOML: {error}") from None
+    except RecursionError:  # tomllib parses nested arrays and tables by recursion
+        raise UserError(f"{where}: not valid TOML here: arrays or tables nested too deeply") from None
+    except ValueError as error:  # an integer longer than Python converts (sys.get_int_max_str_digits)
+        raise UserError(f"{where}: not valid TOML here: {error}") from None
+
+
 def read_toml(path: Path) -> Table:
     """A TOML file's top-level table."""
     try:
-        data = tomllib.loads(path.read_text(encoding="utf-8"))
-    except tomllib.TOMLDecodeError as error:
-        raise UserError(f"{path}: not valid TOML: {error}") from None
-    except RecursionError:  # tomllib parses nested arrays and tables by recursion
-        raise UserError(f"{path}: not valid TOML here: arrays or tables nested too deeply") from None
+        text = path.read_text(encoding="utf-8")
     except (OSError, UnicodeDecodeError) as error:
         raise UserError(f"{path}: cannot read: {error}") from None
-    return Table(data, f"{path}")
+    return Table(parse_toml(text, f"{path}"), f"{path}")
 
 
 def read_params(path: Path, tables: dict[str, Table]) -> dict:
@@ -222,7 +226,8 @@ def _read_object(table: Table, base_dir: Path) -> SceneObject:
 def _load_mesh_file(table: Table, base_dir: Path) -> trimesh.Trimesh:
     path = base_dir / table.string("mesh")
     if not path.is_file():
-        raise UserError(f"{table.where} mesh: file not found: {path}")
+        raise UserError(f"{table.where} mesh: " + (f"not a regular file: {path}" if path.exists()
+                                                   else f"file not found: {path}"))
     try:
         # Coordinates beyond a float's reach warn inside trimesh; the world's bounds reject them after.
         with np.errstate(all="ignore"), warnings.catch_warnings():
