@@ -372,9 +372,9 @@ def run_view(args) -> None:
 
 def run_bench(args) -> None:
     plan = bench.Plan.make(args.scenes, args.sizes, args.quick, args.runs)
-    check_writable_directory(args.out)
     for name in plan.scenes:
         load_scene(name)  # an unknown or broken scene fails now, not an hour in
+    check_writable_directory(args.out)
     ctx = create_headless_context(args.gl_backend)
     try:
         with report.Interruption() as interruption:

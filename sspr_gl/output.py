@@ -3,6 +3,7 @@ at all, with nothing of an earlier run left beside it."""
 
 from __future__ import annotations
 
+import contextlib
 import os
 import signal
 import tempfile
@@ -53,15 +54,20 @@ def make_directory(directory: Path, flag: str = "--out") -> None:
 
 
 def check_writable_directory(directory: Path, flag: str = "--out") -> None:
-    """Make `directory` and write a file in it and remove it, or UserError naming `flag`: what a
-    long run checks before it starts, so that an output it cannot write ends it at once, not when
-    its work is done."""
+    """Whether a file can be written in `directory` (made for the test and removed again where it
+    was not there), else UserError naming `flag`: what a long run checks before it starts, so that
+    an output it cannot write ends it at once, not when its work is done."""
+    missing = [path for path in (directory, *directory.parents) if not path.exists()]  # deepest first
     make_directory(directory, flag)
     try:
         with tempfile.TemporaryFile(dir=directory):
             pass
     except OSError as error:
         raise UserError(f"{flag} {directory}: cannot write: {error}") from None
+    finally:
+        for path in missing:
+            with contextlib.suppress(OSError):
+                path.rmdir()
 
 
 def write_outputs(directory: Path, outputs: dict[str, Callable[[Path], None]], owned: Iterable[str] = (),

@@ -13,6 +13,7 @@ import pytest
 from PIL import Image
 from support import run_in_process, run_sspr
 
+from sspr_gl.errors import UserError
 from sspr_gl.scene import primitives
 from sspr_gl.tools import bench, hardcases, tune
 
@@ -271,6 +272,10 @@ def ctrl_c_on_call(monkeypatch, module, name, call_number):
     monkeypatch.setattr(module, name, interrupted)
 
 
+def stopped(*args):
+    raise UserError("stopped where the run would start")
+
+
 @pytest.mark.parametrize("command", ["bench", "tune", "hardcases"])
 def test_a_long_run_refuses_an_output_it_cannot_write_before_it_starts(tmp_path, monkeypatch, command):
     for module in (bench, tune, hardcases):
@@ -281,6 +286,11 @@ def test_a_long_run_refuses_an_output_it_cannot_write_before_it_starts(tmp_path,
             "hardcases": []}[command]
     code, stderr = run_in_process([command, *args, "--out", str(blocker / "out")])
     refused(code, stderr, f"--out {blocker / 'out'}", "cannot create")
+    # Where it can write, the check leaves no folder behind it.
+    for module in (bench, tune, hardcases):
+        monkeypatch.setattr(module, "run", stopped)
+    run_in_process([command, *args, "--out", str(tmp_path / "new" / "out")])
+    assert not (tmp_path / "new").exists()
 
 
 def test_ctrl_c_in_bench_writes_a_report_marked_partial_and_exits_130(tmp_path, monkeypatch):
