@@ -76,7 +76,7 @@ def size_argument(text: str) -> tuple[int, int]:
 
 def vector_argument(text: str) -> tuple[float, float, float]:
     try:
-        values = tuple(float(part) for part in text.split(","))
+        values = tuple(params_module.read_number(part) for part in text.split(","))
     except ValueError:
         values = ()
     if len(values) != 3 or not all(math.isfinite(v) and abs(v) <= WORLD_LIMIT for v in values):

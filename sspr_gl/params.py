@@ -248,15 +248,24 @@ def coerce(spec: Spec, value, where: str):
     return value
 
 
+def read_number(text: str, kind: type = float):
+    """A number as a command line writes one: ASCII, with no underscores between its digits
+    (float() and int() also take other scripts' digits and Python's digit groups), else
+    ValueError."""
+    if not text.isascii() or "_" in text:
+        raise ValueError(text)
+    return kind(text)
+
+
 def parse_text(spec: Spec, text: str, where: str):
     """Parse a `--set` value, written as on the command line, then check it."""
     try:
         if spec.kind == "float":
-            value = float(text)
+            value = read_number(text)
         elif spec.kind == "int" or spec.kind == "choice" and isinstance(spec.choices[0], int):
-            value = int(text)
+            value = read_number(text, int)
         elif spec.kind == "color":
-            value = [float(part) for part in text.split(",")]
+            value = [read_number(part) for part in text.split(",")]
         else:
             value = text
     except ValueError:

@@ -110,6 +110,11 @@ FLAGS = {
     "a count with an underscore": (["tune", "--trials", "1_0"], "argument --trials: expected a whole number"),
     "a seed with spaces": (["tune", "--seed", " 7 ", "--trials", "1"], "argument --seed"),
     "an empty scene name": (["render", ""], "the scene name is empty"),
+    "a parameter in another script's digits": (["render", "--set", "rt_scale=\u0662"], "rt_scale: cannot read"),
+    "a parameter with an underscore": (["render", "--set", "ssr_max_steps=1_000"], "ssr_max_steps: cannot read"),
+    "a colour with an underscore": (["render", "--set", "final_color=1_0,0,0"], "final_color: cannot read"),
+    "a position in full-width digits": (["render", "--camera-pos", "\uff11,2,3"], "argument --camera-pos"),
+    "a position with an underscore": (["render", "--camera-pos", "1_0,1,2"], "argument --camera-pos"),
 }
 
 

@@ -123,7 +123,7 @@ def search_specs(names: list[str] | None) -> tuple[Spec, ...]:
         if name == "method":
             raise UserError("--params: method cannot be tuned: the planar method is the reference itself")
         if spec.kind not in SEARCHABLE_KINDS:
-            raise UserError(f"--params: {name} is a {spec.kind}; only numbers and choices can be tuned")
+            raise UserError(f"--params: {name} is of kind {spec.kind}; only numbers and choices can be tuned")
         if spec in specs:
             raise UserError(f"--params: {name} is named twice")
         specs.append(spec)
