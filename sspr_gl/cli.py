@@ -61,7 +61,12 @@ WHOLE_NUMBER = re.compile(r"[+-]?[0-9]+")
 
 
 def whole_number(text: str) -> int | None:
-    return int(text) if WHOLE_NUMBER.fullmatch(text) else None
+    if not WHOLE_NUMBER.fullmatch(text):
+        return None
+    try:
+        return int(text)
+    except ValueError:  # more digits than int() converts (sys.get_int_max_str_digits)
+        return None
 
 
 def size_argument(text: str) -> tuple[int, int]:

@@ -115,6 +115,8 @@ FLAGS = {
     "a colour with an underscore": (["render", "--set", "final_color=1_0,0,0"], "final_color: cannot read"),
     "a position in full-width digits": (["render", "--camera-pos", "\uff11,2,3"], "argument --camera-pos"),
     "a position with an underscore": (["render", "--camera-pos", "1_0,1,2"], "argument --camera-pos"),
+    "a size longer than int() converts": (["render", "--size", "1" * 5000 + "x24"], "expected WIDTHxHEIGHT"),
+    "a count longer than int() converts": (["tune", "--trials", "1" * 5000], "expected a whole number"),
 }
 
 
