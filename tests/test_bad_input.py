@@ -192,28 +192,26 @@ def test_a_preset_integer_past_a_float_is_refused_by_key(tmp_path):
     refused(code, stderr, "[sspr] fade_vertical")
 
 
-@pytest.mark.parametrize("nested", ["a = " + "[" * 3000 + "]" * 3000, "a = " + "{x = " * 3000 + "1" + "}" * 3000])
-@pytest.mark.parametrize("role", ["scene", "--preset", "--camera-file"])
-def test_toml_nested_past_the_parsers_recursion_is_refused(tmp_path, nested, role):
-    deep = tmp_path / "deep.toml"
-    deep.write_text(nested + "\n")
-    command = {"scene": ["render", str(deep), "--size", "32x24"],
-               "--preset": ["render", "--preset", str(deep), "--size", "32x24"],
-               "--camera-file": ["tune", "--camera-file", str(deep), "--trials", "1", "--size", "32x24"]}[role]
-    code, stderr = run_in_process([*command, "--out", str(tmp_path / "out")])
-    refused(code, stderr, "deep.toml", "nested too deeply")
-    assert not (tmp_path / "out").exists()
+# TOML that tomllib cannot give a table for: nested past its recursion, or an integer longer than
+# Python converts (sys.get_int_max_str_digits).
+UNREADABLE_TOML = {
+    "nested arrays": ("a = " + "[" * 3000 + "]" * 3000, "nested too deeply"),
+    "nested tables": ("a = " + "{x = " * 3000 + "1" + "}" * 3000, "nested too deeply"),
+    "a long integer": (f"a = {'1' * 5000}", "not valid TOML"),
+}
 
 
+@pytest.mark.parametrize("case", UNREADABLE_TOML)
 @pytest.mark.parametrize("role", ["scene", "--preset", "--camera-file"])
-def test_a_toml_integer_longer_than_python_converts_is_refused(tmp_path, role):
-    long = tmp_path / "long.toml"
-    long.write_text(f"a = {'1' * 5000}\n")
-    command = {"scene": ["render", str(long), "--size", "32x24"],
-               "--preset": ["render", "--preset", str(long), "--size", "32x24"],
-               "--camera-file": ["tune", "--camera-file", str(long), "--trials", "1", "--size", "32x24"]}[role]
+def test_toml_the_parser_cannot_read_is_refused(tmp_path, case, role):
+    text, fragment = UNREADABLE_TOML[case]
+    unreadable = tmp_path / "unreadable.toml"
+    unreadable.write_text(text + "\n")
+    command = {"scene": ["render", str(unreadable), "--size", "32x24"],
+               "--preset": ["render", "--preset", str(unreadable), "--size", "32x24"],
+               "--camera-file": ["tune", "--camera-file", str(unreadable), "--trials", "1", "--size", "32x24"]}[role]
     code, stderr = run_in_process([*command, "--out", str(tmp_path / "out")])
-    refused(code, stderr, "long.toml", "not valid TOML")
+    refused(code, stderr, "unreadable.toml", fragment)
     assert not (tmp_path / "out").exists()
 
 
