@@ -17,6 +17,13 @@ class UserError(Exception):
     pass
 
 
+def require_file(path, where: str, missing: str) -> None:
+    """UserError unless `path` is a regular file, `where` naming what gave it: `missing` where
+    nothing is there, that it is not a regular file where something else is (a folder, a device)."""
+    if not path.is_file():
+        raise UserError(f"{where}: {path} is not a regular file" if path.exists() else f"{where}: {missing}")
+
+
 class Interrupted(Exception):
     """Ctrl-C stopped a run that has written a partial report; the message says where."""
 

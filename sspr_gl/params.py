@@ -14,7 +14,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from . import resources, textures
-from .errors import UserError
+from .errors import UserError, require_file
 
 # Scene files keep each group where a Unity user would look for it: the SSPRRender script's
 # settings in [sspr], the floor material's (SSPR_Bump) in [floor]; which method makes the
@@ -302,10 +302,7 @@ def texture_path(value: str, where: str) -> Path:
             raise UserError(f"{where}: no shipped texture named {value!r} (shipped: {shipped})")
     else:
         path = Path(value)
-        if not path.exists():
-            raise UserError(f"{where}: file not found: {path}")
-        if not path.is_file():
-            raise UserError(f"{where}: {path} is not a regular file")
+        require_file(path, where, f"file not found: {path}")
     textures.check_image(path, where)
     return path
 

@@ -28,7 +28,7 @@ import trimesh
 
 from .. import params as params_module
 from .. import resources
-from ..errors import UserError
+from ..errors import UserError, require_file
 from . import primitives
 from .camera import Camera, CameraError
 from .limits import WORLD_LIMIT
@@ -47,8 +47,7 @@ def resolve_scene_path(name_or_path: str | None) -> Path:
                         f"{', '.join(resources.shipped_scene_names())}")
     path = Path(name_or_path)
     if path.suffix == ".toml" or len(path.parts) > 1:
-        if not path.is_file():
-            raise UserError(f"{path}: " + ("not a regular file" if path.exists() else "no such scene file"))
+        require_file(path, "scene", f"no such scene file: {path}")
         return path
     shipped = resources.scenes_dir() / f"{name_or_path}.toml"
     if not shipped.is_file():
@@ -225,9 +224,7 @@ def _read_object(table: Table, base_dir: Path) -> SceneObject:
 
 def _load_mesh_file(table: Table, base_dir: Path) -> trimesh.Trimesh:
     path = base_dir / table.string("mesh")
-    if not path.is_file():
-        raise UserError(f"{table.where} mesh: " + (f"not a regular file: {path}" if path.exists()
-                                                   else f"file not found: {path}"))
+    require_file(path, f"{table.where} mesh", f"file not found: {path}")
     try:
         # Coordinates beyond a float's reach warn inside trimesh; the world's bounds reject them after.
         with np.errstate(all="ignore"), warnings.catch_warnings():
