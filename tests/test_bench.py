@@ -37,6 +37,11 @@ def test_quick_bench_writes_report_results_and_plots(tmp_path):
         m = row["metrics"]
         if m["gap_db"] is not None:
             assert m["gap_db"] == m["ceiling"]["psnr_available"] - m["psnr_available"]
+        within, beyond = m["samples"]["within"], m["samples"]["beyond"]
+        assert within["pixels"] + beyond["pixels"] == m["available_pixels"]
+        for share in ("method_share", "ceiling_share"):
+            if within[share] is not None:
+                assert within[share] + beyond[share] == pytest.approx(1.0)
 
     # Motion: every motion setting along every path, its flicker and error, and the frame after the cut.
     assert [(row["label"], row["path"]) for row in data["motion"]] == [

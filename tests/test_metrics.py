@@ -92,18 +92,25 @@ AVAILABILITY_SCENE = """
 """ + "".join(box_table(name, size, centre) for name, (centre, size) in BOXES.items())
 
 
-def first_box_hit(origin, direction):
-    """Ray parameter t of the nearest box each ray meets (slab test), inf where none."""
+def first_box_hits(origin, direction):
+    """Ray parameter t of the nearest box each ray meets (slab test), inf where none, and the
+    box's index in BOXES (-1 where none)."""
     nearest = np.full(origin.shape[:-1], np.inf)
+    which = np.full(origin.shape[:-1], -1)
     with np.errstate(divide="ignore", invalid="ignore"):
-        for centre, size in BOXES.values():
+        for index, (centre, size) in enumerate(BOXES.values()):
             low, high = np.subtract(centre, np.divide(size, 2)), np.add(centre, np.divide(size, 2))
             t1, t2 = (low - origin) / direction, (high - origin) / direction
             enter = np.nanmax(np.minimum(t1, t2), axis=-1)
             leave = np.nanmin(np.maximum(t1, t2), axis=-1)
-            hit = (leave >= np.maximum(enter, 0)) & (enter > 1e-9)
-            nearest = np.where(hit & (enter < nearest), enter, nearest)
-    return nearest
+            hit = (leave >= np.maximum(enter, 0)) & (enter > 1e-9) & (enter < nearest)
+            nearest = np.where(hit, enter, nearest)
+            which = np.where(hit, index, which)
+    return nearest, which
+
+
+def first_box_hit(origin, direction):
+    return first_box_hits(origin, direction)[0]
 
 
 def ray_cast_availability(camera, size):
@@ -162,3 +169,41 @@ def test_availability_matches_a_ray_caster_on_occluded_and_off_screen_regions(ct
         assert not (wrong & ~boundary).any(), f"{(wrong & ~boundary).sum()} pixels wrong away from any boundary"
         # A mask shifted by a pixel would be wrong on about half of the band.
         assert wrong.sum() <= 0.25 * boundary.sum()
+
+
+def test_within_samples_are_the_points_whose_four_samples_see_their_box(ctx, write_scene):
+    """A mirrored point is within the samples where the four main-view samples around where it
+    lands all see the box it lies on (a box's faces are planes, so interpolation there is exact
+    but at a crease), checked against rays cast through those four samples."""
+    scene = load_scene(write_scene(AVAILABILITY_SCENE))
+    size = (160, 120)
+    width, height = size
+    renderer = Renderer(ctx, scene)
+    reference = renderer.render(size, scene.params.replace(method="planar"), dump=True)
+    view = reference.view
+    depth, mirror_depth = reference.buffers["depth"], reference.buffers["mirror_depth"]
+    floor = metrics.floor_mask(depth, view.clip_from_world, scene.floor)
+    available = metrics.available_mask(depth, mirror_depth, view, 0.0, floor)
+    within = metrics.within_samples_mask(depth, mirror_depth, view, 0.0, available)
+
+    mirrored = metrics.MirrorPoints.of(mirror_depth, view, 0.0)
+    eye = np.asarray(scene.camera.position, float)
+    _, mirrored_box = first_box_hits(np.broadcast_to(eye, mirrored.points.shape), mirrored.points - eye)
+    x, y = mirrored.uv[..., 0] * width - 0.5, mirrored.uv[..., 1] * height - 0.5
+    column, row = np.floor(x).astype(int), np.floor(y).astype(int)
+    inside = (column >= 0) & (column < width - 1) & (row >= 0) & (row < height - 1)
+    near, far = metrics.pixel_rays(size, view.clip_from_world)
+    _, sample_box = first_box_hits(near, far)
+    same_box = inside.copy()
+    for j in (0, 1):
+        for i in (0, 1):
+            seen = sample_box[np.clip(row + j, 0, height - 1), np.clip(column + i, 0, width - 1)]
+            same_box &= seen == mirrored_box
+    truth = available & same_box
+    beyond = available & ~truth
+    assert beyond.sum() > 50 and truth.sum() > 500, "the case must have points within and beyond the samples"
+    # Every point the mask puts within the samples has them on its box.
+    assert not (within & ~truth).any()
+    # Of those whose samples see their box, only a crease the cell straddles may put the
+    # interpolated point off the surface by more than the tolerance.
+    assert (truth & ~within).sum() <= 0.01 * truth.sum()

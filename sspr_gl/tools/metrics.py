@@ -12,6 +12,14 @@ A screen-space method can only show what the main camera saw, so each floor pixe
   60 degrees away, and are far less than the distance between an occluder and what it hides, or
   between a solid's front and its back (what a lenient tolerance counted as seen).
 
+Of the available pixels, those *within the samples*: the four main-view samples around where the
+mirror's point lands are geometry, and their depths, interpolated bilinearly there, give a point
+within AVAILABLE_FOOTPRINTS footprints of it. The rest lie *beyond the samples*: between a
+surface's last sample and the next surface (a silhouette, or a fold the cell straddles), where
+only an extrapolation of the surface reaches the point and the samples say neither where the
+surface ends nor how it bends. The ceiling knows the point exactly there, a method must guess;
+so the gap is also given on each part.
+
 On the available pixels three images are compared with the truth: the method's final image, and
 the ceiling's (tools/ceiling.py: the main colour image read where the mirror's point projects,
 nearest and bilinear; the better is reported), drawn through the same floor pass. The ceiling's
@@ -56,7 +64,9 @@ ERROR_CLASSES = ("holes", "edges", "interior")
 DEFINITIONS = {"truth": "planar reflection at full size", "available_footprints": AVAILABLE_FOOTPRINTS,
                "edge_step": EDGE_STEP, "edge_reach_pixels": EDGE_REACH,
                "ceiling": "the main colour image read where the ideal mirror's point projects, the better of "
-                          "nearest and bilinear", "gap_db": "ceiling PSNR minus the method's, on the available pixels"}
+                          "nearest and bilinear", "gap_db": "ceiling PSNR minus the method's, on the available pixels",
+               "samples": "the available pixels whose mirrored point the main view's four samples around it "
+                          "interpolate (within) and the rest (beyond)"}
 
 
 def world_from_depth(depth: np.ndarray, clip_from_world: np.ndarray) -> np.ndarray:
@@ -100,23 +110,82 @@ def floor_mask(depth: np.ndarray, clip_from_world: np.ndarray, floor: Floor) -> 
     return inside & (floor_depth >= depth)  # reversed-Z: nearer is larger
 
 
+@dataclass
+class MirrorPoints:
+    """The world point the ideal mirror shows at each pixel (from the planar reference's mirror
+    depth), where it lands on the main view's screen, and the width a main-view pixel covers at
+    its distance."""
+    points: np.ndarray
+    uv: np.ndarray
+    on_screen: np.ndarray
+    footprint: np.ndarray
+
+    @classmethod
+    def of(cls, mirror_depth: np.ndarray, view: FrameView, mirror_plane_y: float) -> MirrorPoints:
+        clip_from_world = view.clip_from_world
+        points = world_from_depth(mirror_depth, clip_from_world @ mirror_matrix(mirror_plane_y))
+        uv, _, w = to_depth(points, clip_from_world)
+        on_screen = (mirror_depth > BACKGROUND_DEPTH) & (w > 0) & np.all((uv >= 0) & (uv < 1), axis=-1)
+        distance = np.linalg.norm(points - np.asarray(view.camera.position), axis=-1)
+        # clip_from_eye[1, 1] = 1 / tan(fov_y / 2)
+        footprint = 2.0 * distance / (view.clip_from_eye[1, 1] * mirror_depth.shape[0])
+        return cls(points, np.where(on_screen[..., None], uv, 0.0), on_screen, footprint)
+
+    def near(self, a: np.ndarray, b: np.ndarray) -> np.ndarray:
+        """Where the world points `a` and `b` lie within AVAILABLE_FOOTPRINTS footprints (at these
+        points' distance) of each other."""
+        with np.errstate(invalid="ignore"):  # inf - inf where neither is defined: not near
+            return np.linalg.norm(a - b, axis=-1) <= AVAILABLE_FOOTPRINTS * self.footprint
+
+
 def available_mask(main_depth: np.ndarray, mirror_depth: np.ndarray, view: FrameView,
                    mirror_plane_y: float, floor: np.ndarray) -> np.ndarray:
     """Floor pixels whose mirrored world point the main camera really sees (see the module's
     docstring): on screen, and the point the main depth buffer holds at the pixel it lands in
     within AVAILABLE_FOOTPRINTS footprints of it."""
     height, width = main_depth.shape
-    clip_from_world = view.clip_from_world
-    points = world_from_depth(mirror_depth, clip_from_world @ mirror_matrix(mirror_plane_y))
-    uv, _, w = to_depth(points, clip_from_world)
-    on_screen = floor & (mirror_depth > BACKGROUND_DEPTH) & (w > 0) & np.all((uv >= 0) & (uv < 1), axis=-1)
-    column = np.clip((uv[..., 0] * width).astype(int), 0, width - 1)
-    row = np.clip((uv[..., 1] * height).astype(int), 0, height - 1)
-    seen = world_from_depth(main_depth, clip_from_world)[row, column]
-    distance = np.linalg.norm(points - np.asarray(view.camera.position), axis=-1)
-    footprint = 2.0 * distance / (view.clip_from_eye[1, 1] * height)  # clip_from_eye[1, 1] = 1 / tan(fov_y / 2)
-    gap = np.linalg.norm(seen - points, axis=-1)
-    return on_screen & (main_depth[row, column] > BACKGROUND_DEPTH) & (gap <= AVAILABLE_FOOTPRINTS * footprint)
+    mirrored = MirrorPoints.of(mirror_depth, view, mirror_plane_y)
+    column = np.clip((mirrored.uv[..., 0] * width).astype(int), 0, width - 1)
+    row = np.clip((mirrored.uv[..., 1] * height).astype(int), 0, height - 1)
+    seen = world_from_depth(main_depth, view.clip_from_world)[row, column]
+    geometry = main_depth[row, column] > BACKGROUND_DEPTH
+    return floor & mirrored.on_screen & geometry & mirrored.near(seen, mirrored.points)
+
+
+def within_samples_mask(main_depth: np.ndarray, mirror_depth: np.ndarray, view: FrameView,
+                        mirror_plane_y: float, available: np.ndarray) -> np.ndarray:
+    """Available pixels whose mirrored world point the main view's samples interpolate (see the
+    module's docstring): the four samples around where it lands are geometry of one surface
+    (each one's depth within AVAILABLE_FOOTPRINTS footprints of the parallelogram the other three
+    make: depth is affine in screen space on a plane, so a surface twists little between samples
+    and an occluder's edge a lot), and their depths, interpolated bilinearly there, give a point
+    within AVAILABLE_FOOTPRINTS footprints of it."""
+    height, width = main_depth.shape
+    mirrored = MirrorPoints.of(mirror_depth, view, mirror_plane_y)
+    # Where the point lands, in the coordinates of the samples (sample i at i).
+    x = mirrored.uv[..., 0] * width - 0.5
+    y = mirrored.uv[..., 1] * height - 0.5
+    inside = (x >= 0) & (x <= width - 1) & (y >= 0) & (y <= height - 1)
+    column = np.clip(np.floor(x).astype(int), 0, width - 2)
+    row = np.clip(np.floor(y).astype(int), 0, height - 2)
+    fx, fy = np.clip(x - column, 0, 1), np.clip(y - row, 0, 1)
+    depth = main_depth.astype(np.float64)
+    d00, d10, d01, d11 = (depth[row + j, column + i] for j in (0, 1) for i in (0, 1))
+    geometry = np.all([corner > BACKGROUND_DEPTH for corner in (d00, d10, d01, d11)], axis=0)
+    corner_x, corner_y = (column + 1.5) / width, (row + 1.5) / height  # sample (1, 1) of the four
+    one_surface = mirrored.near(_unproject(corner_x, corner_y, d11, view), _unproject(corner_x, corner_y,
+                                                                                   d10 + d01 - d00, view))
+    interpolated = (d00 * (1 - fx) + d10 * fx) * (1 - fy) + (d01 * (1 - fx) + d11 * fx) * fy
+    seen = _unproject(mirrored.uv[..., 0], mirrored.uv[..., 1], interpolated, view)
+    return available & inside & geometry & one_surface & mirrored.near(seen, mirrored.points)
+
+
+def _unproject(u: np.ndarray, v: np.ndarray, depth: np.ndarray, view: FrameView) -> np.ndarray:
+    """World points at screen uv and depth-buffer value (inf where none is defined)."""
+    ndc = np.stack([u * 2 - 1, v * 2 - 1, depth, np.ones_like(depth)], axis=-1)
+    homogeneous = ndc @ np.linalg.inv(view.clip_from_world).T
+    w = homogeneous[..., 3:]
+    return np.where(np.abs(w) > 0, homogeneous[..., :3] / np.where(np.abs(w) > 0, w, 1.0), np.inf)
 
 
 def edge_mask(truth_reflection: np.ndarray) -> np.ndarray:
@@ -200,6 +269,7 @@ class Truth:
     ceilings: dict[str, Frame]
     floor: np.ndarray
     available: np.ndarray
+    within_samples: np.ndarray
     edges: np.ndarray
 
     @classmethod
@@ -212,9 +282,10 @@ class Truth:
                     for name in FILTERS}
         depth = reference.buffers["depth"]
         floor = floor_mask(depth, reference.view.clip_from_world, renderer.scene.floor)
-        available = available_mask(depth, reference.buffers["mirror_depth"], reference.view,
-                                   reference.view.plane_y, floor)
-        return cls(reference, ceilings, floor, available, edge_mask(reference.reflection))
+        mirror_depth, view = reference.buffers["mirror_depth"], reference.view
+        available = available_mask(depth, mirror_depth, view, view.plane_y, floor)
+        within_samples = within_samples_mask(depth, mirror_depth, view, view.plane_y, available)
+        return cls(reference, ceilings, floor, available, within_samples, edge_mask(reference.reflection))
 
 
 _CEILINGS: weakref.WeakKeyDictionary[Renderer, dict[str, CeilingReflection]] = weakref.WeakKeyDictionary()
@@ -255,6 +326,25 @@ def ceiling_scores(truth: Truth) -> dict:
     return {"filter": best, **by_filter[best], "by_filter": by_filter}
 
 
+def sample_parts(frame: Frame, ceiling: Frame, truth: Truth) -> dict:
+    """The available pixels within the samples and beyond them (see the module's docstring):
+    for each, how many, the method's and the ceiling's PSNR and the gap, and the share of each
+    one's squared error on the available pixels that lies there."""
+    reference = truth.reference.final[..., :3].astype(np.float64)
+    squared = {name: np.mean((image.final[..., :3].astype(np.float64) - reference) ** 2, axis=-1)
+               for name, image in (("method", frame), ("ceiling", ceiling))}
+    totals = {name: float(values[truth.available].sum()) for name, values in squared.items()}
+    parts = {}
+    for part, mask in (("within", truth.within_samples), ("beyond", truth.available & ~truth.within_samples)):
+        method_psnr = rmse_psnr(frame.final, truth.reference.final, mask)[1]
+        ceiling_psnr = rmse_psnr(ceiling.final, truth.reference.final, mask)[1]
+        parts[part] = {"pixels": int(mask.sum()), "psnr": method_psnr, "ceiling_psnr": ceiling_psnr,
+                       "gap_db": gap_db(method_psnr, ceiling_psnr),
+                       **{f"{name}_share": float(values[mask].sum()) / totals[name] if totals[name] > 0 else None
+                          for name, values in squared.items()}}
+    return parts
+
+
 def gap_db(method_psnr: float | None, ceiling_psnr: float | None) -> float | None:
     """How far under the ceiling a method is, in dB (None where either is exact or unmeasured)."""
     return None if method_psnr is None or ceiling_psnr is None else ceiling_psnr - method_psnr
@@ -275,6 +365,7 @@ def evaluate(frame: Frame, truth: Truth) -> tuple[dict, np.ndarray]:
         "rmse_available": rmse_available, "psnr_available": psnr_available,
         "ceiling": ceiling, "gap_db": gap_db(psnr_available, ceiling["psnr_available"]),
         "classes": error_classes(frame, truth, filled),
+        "samples": sample_parts(frame, truth.ceilings[ceiling["filter"]], truth),
         "rmse_floor": rmse_floor, "psnr_floor": psnr_floor,
         "flip": flip_mean, "ssim": ssim(frame.final, reference.final),
     }
