@@ -103,6 +103,10 @@ class FrameView:
         tests a point's height without a division, and composed here in double precision."""
         return self.relative_from_clip[1] + self.camera_height * self.relative_from_clip[3]
 
+    def footprint_per_distance(self, rows: int) -> float:
+        """The width one of `rows` rows across the view covers, per unit of distance from the eye."""
+        return 2.0 / (self.clip_from_eye[1, 1] * rows)  # clip_from_eye[1, 1] = 1 / tan(fov_y / 2)
+
     @property
     def camera_height(self) -> float:
         """The camera's height above the plane, in double precision."""

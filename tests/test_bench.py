@@ -37,9 +37,11 @@ def test_quick_bench_writes_report_results_and_plots(tmp_path):
         m = row["metrics"]
         if m["gap_db"] is not None:
             assert m["gap_db"] == m["ceiling"]["psnr_available"] - m["psnr_available"]
+        for part in m["classes"].values():
+            if part["gap_db"] is not None:
+                assert part["gap_db"] == pytest.approx(part["ceiling_psnr"] - 20 * math.log10(1 / part["rmse"]))
         within, beyond = m["samples"]["within"], m["samples"]["beyond"]
-        assert within["pixels"] + beyond["pixels"] == m["available_pixels"]
-        for share in ("method_share", "ceiling_share"):
+        for share in ("share", "ceiling_share"):
             if within[share] is not None:
                 assert within[share] + beyond[share] == pytest.approx(1.0)
 
@@ -87,6 +89,10 @@ def test_quick_bench_writes_report_results_and_plots(tmp_path):
     assert data["device"]["GL_RENDERER"] in report and data["clock"] in report
     assert report.count("| default | 48x32 |") == (len(labels) + len(hidden) + 1 + len(sspr_rows) + 1
                                                    + len(data["cpu_side"]))
+    # Every row of the nothing-hidden table has the header's cells.
+    table = report.split("## Gap to the ceiling, nothing hidden")[1].split("\n\n")[2].splitlines()
+    assert "within gap dB" in table[0] and len(table) == 2 + len(hidden) + 1
+    assert all(line.count("|") == table[0].count("|") for line in table)
     for section in ("## Gap to the ceiling, nothing hidden", "## Motion: flicker along camera paths",
                     "## Against the bandwidth baseline", "## GPU memory",
                     "SSPR cheaper than planar", "rt_scale 2 ns/texel", "## CPU side per frame"):

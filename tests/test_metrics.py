@@ -158,8 +158,8 @@ def test_availability_matches_a_ray_caster_on_occluded_and_off_screen_regions(ct
 
     clip_from_world = frame.view.clip_from_world
     floor = metrics.floor_mask(frame.buffers["depth"], clip_from_world, scene.floor)
-    available = metrics.available_mask(frame.buffers["depth"], reference.buffers["mirror_depth"], frame.view, 0.0,
-                                       floor)
+    mirrored = metrics.MirrorPoints.of(reference.buffers["mirror_depth"], frame.view, 0.0)
+    available = metrics.available_mask(frame.buffers["depth"], mirrored, frame.view, floor)
     for computed, truth in ((floor, floor_truth), (available, available_truth)):
         boundary = ndimage.binary_dilation(truth, np.ones((3, 3), bool)) & \
             ~ndimage.binary_erosion(truth, np.ones((3, 3), bool))
@@ -183,10 +183,10 @@ def test_within_samples_are_the_points_whose_four_samples_see_their_box(ctx, wri
     view = reference.view
     depth, mirror_depth = reference.buffers["depth"], reference.buffers["mirror_depth"]
     floor = metrics.floor_mask(depth, view.clip_from_world, scene.floor)
-    available = metrics.available_mask(depth, mirror_depth, view, 0.0, floor)
-    within = metrics.within_samples_mask(depth, mirror_depth, view, 0.0, available)
-
     mirrored = metrics.MirrorPoints.of(mirror_depth, view, 0.0)
+    available = metrics.available_mask(depth, mirrored, view, floor)
+    within = metrics.within_samples_mask(depth, mirrored, view, available)
+
     eye = np.asarray(scene.camera.position, float)
     _, mirrored_box = first_box_hits(np.broadcast_to(eye, mirrored.points.shape), mirrored.points - eye)
     x, y = mirrored.uv[..., 0] * width - 0.5, mirrored.uv[..., 1] * height - 0.5

@@ -366,33 +366,38 @@ def _nothing_hidden_section(data: dict) -> list[str]:
              "Each method with " + ", ".join(f"{name} = {value:g}" for name, value in metrics.NOTHING_HIDDEN.items())
              + ": what remains is its reconstruction's. The error on the available pixels split into "
              "holes (left empty), edges (within a few pixels of a step in the truth) and interior, as "
-             "RMSE (share of the squared error); the ceiling's row is the same split of its own error. "
+             "RMSE (share of the squared error), and the gap on the edges and on the interior (the "
+             "ceiling's PSNR on the same pixels minus the method's); the ceiling's row is the same split of "
+             "its own error. "
              "*Within* / *beyond*: the gap on the available pixels whose mirrored point the main view's "
              "samples interpolate, and on the rest (between a surface's last sample and the next surface, "
-             "where a method can only extrapolate); *beyond px (share)*: the fraction of the available "
+             "where a method can only extrapolate); *beyond fraction (share)*: the fraction of the available "
              "pixels beyond the samples (the share of the squared error there).", ""]
     rows = []
     for (scene, size), group in _grouped_by(data["nothing_hidden"], lambda row: (row["scene"], tuple(row["size"]))):
         ceiling = group[0]["metrics"]["ceiling"]
         beyond = group[0]["metrics"]["samples"]["beyond"]
         rows.append([scene, _size(size), f"ceiling ({ceiling['filter']})", "-",
-                     table_number(ceiling["psnr_available"], 1), "-", "-", "-",
+                     table_number(ceiling["psnr_available"], 1), "-", "-", "-", "-", "-",
                      _beyond_cell(beyond, "ceiling_share", group[0]["metrics"]), *_class_cells(ceiling["classes"])])
         for row in group:
             m = row["metrics"]
             samples = m["samples"]
             rows.append([scene, _size(size), row["label"], table_number(m["holes"]),
                          table_number(m["psnr_available"], 1), table_number(m["gap_db"], 1),
+                         table_number(m["classes"]["edges"]["gap_db"], 1),
+                         table_number(m["classes"]["interior"]["gap_db"], 1),
                          table_number(samples["within"]["gap_db"], 1), table_number(samples["beyond"]["gap_db"], 1),
-                         _beyond_cell(samples["beyond"], "method_share", m), *_class_cells(m["classes"])])
-    return lines + markdown_table(["scene", "size", "method", "holes", "PSNR avail", "gap dB", "within gap dB",
-                                   "beyond gap dB", "beyond px (share)",
+                         _beyond_cell(samples["beyond"], "share", m), *_class_cells(m["classes"])])
+    return lines + markdown_table(["scene", "size", "method", "holes", "PSNR avail", "gap dB", "edges gap dB",
+                                   "interior gap dB", "within gap dB",
+                                   "beyond gap dB", "beyond fraction (share)",
                                    *(f"{name} RMSE (share)" for name in metrics.ERROR_CLASSES)],
                                   rows, numeric_from=3) + [""]
 
 
-def _beyond_cell(beyond: dict, share: str, m: dict) -> str:
-    fraction = beyond["pixels"] / m["available_pixels"] if m["available_pixels"] else None
+def _beyond_cell(beyond: dict, share: str, scores: dict) -> str:
+    fraction = beyond["pixels"] / scores["available_pixels"] if scores["available_pixels"] else None
     return f"{table_number(fraction, 3)} ({table_number(beyond[share], 2)})"
 
 

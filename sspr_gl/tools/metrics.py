@@ -13,12 +13,13 @@ A screen-space method can only show what the main camera saw, so each floor pixe
   between a solid's front and its back (what a lenient tolerance counted as seen).
 
 Of the available pixels, those *within the samples*: the four main-view samples around where the
-mirror's point lands are geometry, and their depths, interpolated bilinearly there, give a point
-within AVAILABLE_FOOTPRINTS footprints of it. The rest lie *beyond the samples*: between a
-surface's last sample and the next surface (a silhouette, or a fold the cell straddles), where
-only an extrapolation of the surface reaches the point and the samples say neither where the
-surface ends nor how it bends. The ceiling knows the point exactly there, a method must guess;
-so the gap is also given on each part.
+mirror's point lands are geometry of one surface, and their depths, interpolated bilinearly
+there, give a point within AVAILABLE_FOOTPRINTS footprints of it (see within_samples_mask). The
+rest lie *beyond the samples*: between a surface's last sample and the next surface (a
+silhouette, or a fold the four straddle) or past the screen's outermost samples, where only an
+extrapolation of the surface reaches the point and the samples say neither where the surface
+ends nor how it bends. The ceiling knows the point exactly there, a method must guess; so the gap
+is also given on each part.
 
 On the available pixels three images are compared with the truth: the method's final image, and
 the ceiling's (tools/ceiling.py: the main colour image read where the mirror's point projects,
@@ -31,7 +32,7 @@ PSNR) is its own. The method's error on the available pixels is split into class
   of more than EDGE_STEP between neighbours): silhouettes, creases and the sky's border;
 - interior: the rest,
 
-each with its RMSE and its share of the squared error. Errors are also reported over the whole
+each with its RMSE, its share of the squared error and the gap there. Errors are also reported over the whole
 floor (what the user sees). All of it is numpy on read-back buffers in OpenGL texel order; the
 perceptual metrics come from flip-evaluator and scikit-image.
 """
@@ -73,10 +74,18 @@ def world_from_depth(depth: np.ndarray, clip_from_world: np.ndarray) -> np.ndarr
     """World points (h, w, 3) at the pixel centres of a (reversed-Z) depth buffer drawn through
     `clip_from_world`."""
     height, width = depth.shape
-    x, y = np.meshgrid((np.arange(width) + 0.5) / width, (np.arange(height) + 0.5) / height)
-    ndc = np.stack([x * 2 - 1, y * 2 - 1, depth.astype(np.float64), np.ones_like(x)], axis=-1)
+    u, v = np.meshgrid((np.arange(width) + 0.5) / width, (np.arange(height) + 0.5) / height)
+    return world_from_screen(u, v, depth, clip_from_world)
+
+
+def world_from_screen(u: np.ndarray, v: np.ndarray, depth: np.ndarray, clip_from_world: np.ndarray) -> np.ndarray:
+    """World points at screen uv and depth-buffer value, through `clip_from_world` (inf where the
+    point is at infinity)."""
+    ndc = np.stack([u * 2 - 1, v * 2 - 1, depth.astype(np.float64), np.ones_like(u)], axis=-1)
     point = ndc @ np.linalg.inv(clip_from_world).T
-    return point[..., :3] / point[..., 3:]
+    w = point[..., 3:]
+    finite = np.abs(w) > 0
+    return np.where(finite, point[..., :3] / np.where(finite, w, 1.0), np.inf)
 
 
 def pixel_rays(size: tuple[int, int], clip_from_world: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -113,8 +122,8 @@ def floor_mask(depth: np.ndarray, clip_from_world: np.ndarray, floor: Floor) -> 
 @dataclass
 class MirrorPoints:
     """The world point the ideal mirror shows at each pixel (from the planar reference's mirror
-    depth), where it lands on the main view's screen, and the width a main-view pixel covers at
-    its distance."""
+    depth), where it lands on the main view's screen (uv; 0 where it does not, so that nothing
+    reads past the screen), and the width a main-view pixel covers at its distance."""
     points: np.ndarray
     uv: np.ndarray
     on_screen: np.ndarray
@@ -127,8 +136,7 @@ class MirrorPoints:
         uv, _, w = to_depth(points, clip_from_world)
         on_screen = (mirror_depth > BACKGROUND_DEPTH) & (w > 0) & np.all((uv >= 0) & (uv < 1), axis=-1)
         distance = np.linalg.norm(points - np.asarray(view.camera.position), axis=-1)
-        # clip_from_eye[1, 1] = 1 / tan(fov_y / 2)
-        footprint = 2.0 * distance / (view.clip_from_eye[1, 1] * mirror_depth.shape[0])
+        footprint = distance * view.footprint_per_distance(mirror_depth.shape[0])
         return cls(points, np.where(on_screen[..., None], uv, 0.0), on_screen, footprint)
 
     def near(self, a: np.ndarray, b: np.ndarray) -> np.ndarray:
@@ -138,13 +146,11 @@ class MirrorPoints:
             return np.linalg.norm(a - b, axis=-1) <= AVAILABLE_FOOTPRINTS * self.footprint
 
 
-def available_mask(main_depth: np.ndarray, mirror_depth: np.ndarray, view: FrameView,
-                   mirror_plane_y: float, floor: np.ndarray) -> np.ndarray:
+def available_mask(main_depth: np.ndarray, mirrored: MirrorPoints, view: FrameView, floor: np.ndarray) -> np.ndarray:
     """Floor pixels whose mirrored world point the main camera really sees (see the module's
     docstring): on screen, and the point the main depth buffer holds at the pixel it lands in
     within AVAILABLE_FOOTPRINTS footprints of it."""
     height, width = main_depth.shape
-    mirrored = MirrorPoints.of(mirror_depth, view, mirror_plane_y)
     column = np.clip((mirrored.uv[..., 0] * width).astype(int), 0, width - 1)
     row = np.clip((mirrored.uv[..., 1] * height).astype(int), 0, height - 1)
     seen = world_from_depth(main_depth, view.clip_from_world)[row, column]
@@ -152,16 +158,18 @@ def available_mask(main_depth: np.ndarray, mirror_depth: np.ndarray, view: Frame
     return floor & mirrored.on_screen & geometry & mirrored.near(seen, mirrored.points)
 
 
-def within_samples_mask(main_depth: np.ndarray, mirror_depth: np.ndarray, view: FrameView,
-                        mirror_plane_y: float, available: np.ndarray) -> np.ndarray:
+def within_samples_mask(main_depth: np.ndarray, mirrored: MirrorPoints, view: FrameView,
+                        available: np.ndarray) -> np.ndarray:
     """Available pixels whose mirrored world point the main view's samples interpolate (see the
-    module's docstring): the four samples around where it lands are geometry of one surface
-    (each one's depth within AVAILABLE_FOOTPRINTS footprints of the parallelogram the other three
-    make: depth is affine in screen space on a plane, so a surface twists little between samples
-    and an occluder's edge a lot), and their depths, interpolated bilinearly there, give a point
-    within AVAILABLE_FOOTPRINTS footprints of it."""
+    module's docstring): the point lands between four samples (none past the screen's outermost
+    ones), all geometry of one surface, and their depths, interpolated bilinearly there, give a
+    point within AVAILABLE_FOOTPRINTS footprints of it. Depth is affine in screen space on a plane,
+    so the interpolation is exact there and a straight edge across the four puts the point far
+    off; an edge that cuts one sample off them may not, so that sample's point is also taken
+    from the parallelogram of the other three, which must be within AVAILABLE_FOOTPRINTS
+    footprints of its own (the four are symmetric in this: one sample's test is every one's)."""
     height, width = main_depth.shape
-    mirrored = MirrorPoints.of(mirror_depth, view, mirror_plane_y)
+    clip_from_world = view.clip_from_world
     # Where the point lands, in the coordinates of the samples (sample i at i).
     x = mirrored.uv[..., 0] * width - 0.5
     y = mirrored.uv[..., 1] * height - 0.5
@@ -172,20 +180,12 @@ def within_samples_mask(main_depth: np.ndarray, mirror_depth: np.ndarray, view: 
     depth = main_depth.astype(np.float64)
     d00, d10, d01, d11 = (depth[row + j, column + i] for j in (0, 1) for i in (0, 1))
     geometry = np.all([corner > BACKGROUND_DEPTH for corner in (d00, d10, d01, d11)], axis=0)
-    corner_x, corner_y = (column + 1.5) / width, (row + 1.5) / height  # sample (1, 1) of the four
-    one_surface = mirrored.near(_unproject(corner_x, corner_y, d11, view), _unproject(corner_x, corner_y,
-                                                                                   d10 + d01 - d00, view))
+    u11, v11 = (column + 1.5) / width, (row + 1.5) / height  # sample (1, 1) of the four
+    one_surface = mirrored.near(world_from_screen(u11, v11, d11, clip_from_world),
+                                world_from_screen(u11, v11, d10 + d01 - d00, clip_from_world))
     interpolated = (d00 * (1 - fx) + d10 * fx) * (1 - fy) + (d01 * (1 - fx) + d11 * fx) * fy
-    seen = _unproject(mirrored.uv[..., 0], mirrored.uv[..., 1], interpolated, view)
+    seen = world_from_screen(mirrored.uv[..., 0], mirrored.uv[..., 1], interpolated, clip_from_world)
     return available & inside & geometry & one_surface & mirrored.near(seen, mirrored.points)
-
-
-def _unproject(u: np.ndarray, v: np.ndarray, depth: np.ndarray, view: FrameView) -> np.ndarray:
-    """World points at screen uv and depth-buffer value (inf where none is defined)."""
-    ndc = np.stack([u * 2 - 1, v * 2 - 1, depth, np.ones_like(depth)], axis=-1)
-    homogeneous = ndc @ np.linalg.inv(view.clip_from_world).T
-    w = homogeneous[..., 3:]
-    return np.where(np.abs(w) > 0, homogeneous[..., :3] / np.where(np.abs(w) > 0, w, 1.0), np.inf)
 
 
 def edge_mask(truth_reflection: np.ndarray) -> np.ndarray:
@@ -282,9 +282,10 @@ class Truth:
                     for name in FILTERS}
         depth = reference.buffers["depth"]
         floor = floor_mask(depth, reference.view.clip_from_world, renderer.scene.floor)
-        mirror_depth, view = reference.buffers["mirror_depth"], reference.view
-        available = available_mask(depth, mirror_depth, view, view.plane_y, floor)
-        within_samples = within_samples_mask(depth, mirror_depth, view, view.plane_y, available)
+        view = reference.view
+        mirrored = MirrorPoints.of(reference.buffers["mirror_depth"], view, view.plane_y)
+        available = available_mask(depth, mirrored, view, floor)
+        within_samples = within_samples_mask(depth, mirrored, view, available)
         return cls(reference, ceilings, floor, available, within_samples, edge_mask(reference.reflection))
 
 
@@ -300,17 +301,41 @@ def _ceiling(renderer: Renderer, filter: str) -> CeilingReflection:
     return ceilings[filter]
 
 
-def error_classes(frame: Frame, truth: Truth, filled: np.ndarray) -> dict:
-    """RMSE and share of the squared error of each error class on the available pixels."""
-    squared = np.mean((frame.final[..., :3].astype(np.float64) - truth.reference.final[..., :3]) ** 2, axis=-1)
+def _squared_error(image: Frame, truth: Truth) -> np.ndarray:
+    """Each pixel's squared RGB error against the truth, the mean of the three channels."""
+    return np.mean((image.final[..., :3].astype(np.float64) - truth.reference.final[..., :3]) ** 2, axis=-1)
+
+
+def _scored(mask: np.ndarray, squared: np.ndarray, ceiling_squared: np.ndarray | None, available: np.ndarray) -> dict:
+    """The pixels of `mask`, the method's RMSE there and its share of its squared error on the
+    available pixels; with the ceiling's squared error, the ceiling's PSNR there, its share and
+    the gap."""
+    def rmse_share(values: np.ndarray) -> tuple[float | None, float | None]:
+        total = float(values[available].sum())
+        return (math.sqrt(float(values[mask].mean())) if mask.any() else None,
+                float(values[mask].sum()) / total if total > 0 else None)
+
+    def psnr(rmse: float | None) -> float | None:
+        return 20.0 * math.log10(1.0 / rmse) if rmse else None
+
+    rmse, share = rmse_share(squared)
+    scores = {"pixels": int(mask.sum()), "rmse": rmse, "share": share}
+    if ceiling_squared is not None:
+        ceiling_rmse, ceiling_share = rmse_share(ceiling_squared)
+        scores |= {"ceiling_psnr": psnr(ceiling_rmse), "ceiling_share": ceiling_share,
+                   "gap_db": gap_db(psnr(rmse), psnr(ceiling_rmse))}
+    return scores
+
+
+def error_classes(frame: Frame, truth: Truth, filled: np.ndarray, ceiling: Frame | None = None) -> dict:
+    """The scores (_scored) of each error class on the available pixels, with the ceiling's
+    where it is given."""
     available = truth.available
     masks = {"holes": available & ~filled, "edges": available & filled & truth.edges,
              "interior": available & filled & ~truth.edges}
-    total = float(squared[available].sum())
-    return {name: {"pixels": int(mask.sum()),
-                   "rmse": math.sqrt(float(squared[mask].mean())) if mask.any() else None,
-                   "share": float(squared[mask].sum()) / total if total > 0 else None}
-            for name, mask in masks.items()}
+    squared = _squared_error(frame, truth)
+    ceiling_squared = None if ceiling is None else _squared_error(ceiling, truth)
+    return {name: _scored(mask, squared, ceiling_squared, available) for name, mask in masks.items()}
 
 
 def ceiling_scores(truth: Truth) -> dict:
@@ -327,22 +352,11 @@ def ceiling_scores(truth: Truth) -> dict:
 
 
 def sample_parts(frame: Frame, ceiling: Frame, truth: Truth) -> dict:
-    """The available pixels within the samples and beyond them (see the module's docstring):
-    for each, how many, the method's and the ceiling's PSNR and the gap, and the share of each
-    one's squared error on the available pixels that lies there."""
-    reference = truth.reference.final[..., :3].astype(np.float64)
-    squared = {name: np.mean((image.final[..., :3].astype(np.float64) - reference) ** 2, axis=-1)
-               for name, image in (("method", frame), ("ceiling", ceiling))}
-    totals = {name: float(values[truth.available].sum()) for name, values in squared.items()}
-    parts = {}
-    for part, mask in (("within", truth.within_samples), ("beyond", truth.available & ~truth.within_samples)):
-        method_psnr = rmse_psnr(frame.final, truth.reference.final, mask)[1]
-        ceiling_psnr = rmse_psnr(ceiling.final, truth.reference.final, mask)[1]
-        parts[part] = {"pixels": int(mask.sum()), "psnr": method_psnr, "ceiling_psnr": ceiling_psnr,
-                       "gap_db": gap_db(method_psnr, ceiling_psnr),
-                       **{f"{name}_share": float(values[mask].sum()) / totals[name] if totals[name] > 0 else None
-                          for name, values in squared.items()}}
-    return parts
+    """The scores (_scored, the ceiling's with them) of the available pixels within the samples
+    and beyond them (see the module's docstring)."""
+    squared, ceiling_squared = _squared_error(frame, truth), _squared_error(ceiling, truth)
+    parts = {"within": truth.within_samples, "beyond": truth.available & ~truth.within_samples}
+    return {name: _scored(mask, squared, ceiling_squared, truth.available) for name, mask in parts.items()}
 
 
 def gap_db(method_psnr: float | None, ceiling_psnr: float | None) -> float | None:
@@ -364,7 +378,7 @@ def evaluate(frame: Frame, truth: Truth) -> tuple[dict, np.ndarray]:
         **coverage(filled, truth.available, truth.floor),
         "rmse_available": rmse_available, "psnr_available": psnr_available,
         "ceiling": ceiling, "gap_db": gap_db(psnr_available, ceiling["psnr_available"]),
-        "classes": error_classes(frame, truth, filled),
+        "classes": error_classes(frame, truth, filled, truth.ceilings[ceiling["filter"]]),
         "samples": sample_parts(frame, truth.ceilings[ceiling["filter"]], truth),
         "rmse_floor": rmse_floor, "psnr_floor": psnr_floor,
         "flip": flip_mean, "ssim": ssim(frame.final, reference.final),

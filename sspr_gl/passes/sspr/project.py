@@ -62,7 +62,7 @@ def mirror_uniforms(view: FrameView, params: Params, layout: Layout, sampling: S
     """What glsl/sspr_mirror.glsl reads: Project and Pick set the same."""
     rt_size = layout.size
     target_shift = sampling.target_shift(rt_size, view.size)
-    footprint_per_distance = 2.0 / (view.clip_from_eye[1, 1] * rt_size[1])  # clip_from_eye[1, 1] = 1 / tan(fov / 2)
+    footprint_per_distance = view.footprint_per_distance(rt_size[1])
     return {
         "mirror_clip_from_ndc": upload_matrix(view.mirror_clip_from_ndc),
         "relative_y_from_ndc": tuple(view.relative_from_clip[1]),
