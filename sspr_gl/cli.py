@@ -7,6 +7,8 @@
     sspr bench [--scenes SCENE...] [--sizes WxH...] [--quick] [--runs N] [--gl-backend egl|osmesa]
                --out DIR
     sspr hardcases --out DIR [--gl-backend egl|osmesa]
+    sspr gaps [SCENE ...] --out DIR [--size WxH] [--cameras N] [--seed N] [--set name=value]...
+              [--gl-backend egl|osmesa]
     sspr tune [SCENE ...] --out DIR [--size WxH] [--cameras N | --camera-file FILE]
               [--budget-ms MS | --budget-fraction F] [--trials N] [--params a,b,...] [--seed N]
               [--flicker-weight W] [--set name=value]... [--gl-backend egl|osmesa]
@@ -37,11 +39,11 @@ from .frame import Frame, Renderer
 from .gl.context import BACKEND_VARIABLE, BACKENDS, create_headless_context, renderer_info
 from .output import check_writable_directory, make_directory, save_npz, unpremultiply, write_outputs, write_png
 from .preset import load_preset
-from .scene import load_scene
+from .scene import load_scene, scene_name
 from .scene.camera import FOV_RANGE
 from .scene.limits import WORLD_LIMIT
 from .timing import timer_for
-from .tools import bench, hardcases, metrics, report, tune
+from .tools import bench, gaps, hardcases, metrics, report, tune
 
 RENDER_OUTPUTS = ("final.png", "reflection.png", "render.json", "reference.png", "ceiling.png", "error.png",
                   "buffers.npz")
@@ -239,6 +241,26 @@ def build_parser() -> Parser:
     _add_gl_backend(hard)
     hard.set_defaults(run=run_hardcases)
 
+    gap_command = command("gaps", help="the gap to the ceiling over camera poses around each scene",
+                          description="Render each scene from its camera and the poses around it that `sspr "
+                                      "tune` uses, with the bump, fades and stretch off, measure each against "
+                                      "the planar reference and the ceiling, and write report.md and "
+                                      "results.json: each pose's gap (on the edges, the interior, within and "
+                                      "beyond the samples) and each scene's mean, worst and pooled gap. Ctrl-C "
+                                      "stops and writes what is done, marked partial.")
+    gap_command.add_argument("scenes", nargs="*", metavar="SCENE",
+                             help="shipped scenes' names or .toml paths (default: every shipped scene)")
+    _add_out(gap_command)
+    gap_command.add_argument("--size", type=size_argument, default=(640, 360), metavar="WxH",
+                             help="image size in pixels (default 640x360)")
+    gap_command.add_argument("--cameras", type=positive_int_argument, default=12, metavar="N",
+                             help="per scene, its camera and N - 1 views around it (default 12)")
+    gap_command.add_argument("--seed", type=seed_argument, default=0, metavar="N",
+                             help="seeds the views (default 0)")
+    _add_set(gap_command, "a parameter over each scene's (repeatable)")
+    _add_gl_backend(gap_command)
+    gap_command.set_defaults(run=run_gaps)
+
     tuner = command("tune", help="search the SSPR parameters against the planar reference under a time budget",
                     description="Search the parameters (optuna TPE, seeded) for the lowest error of the final "
                                 "floor against the planar reference over several cameras, under a per-frame "
@@ -400,6 +422,28 @@ def run_hardcases(args) -> None:
         ctx.release()
     hardcases.write(args.out, data)
     print(f"wrote {', '.join(hardcases.OUTPUTS)} to {args.out}")
+
+
+def run_gaps(args) -> None:
+    measured = []
+    for name in dict.fromkeys(args.scenes or resources.shipped_scene_names()):
+        scene = load_scene(name)
+        start = params_module.parse_assignments(args.assignments, scene.params, Path.cwd())
+        if start.method == "planar":
+            raise UserError("--set method=planar: the planar method is the reference itself; measure sspr or ssr")
+        scene.plane_height(start)
+        start.noise_texture_path()
+        measured.append(gaps.measured(scene_name(scene.path), scene, start))
+    plan = gaps.Plan(size=args.size, cameras=args.cameras, seed=args.seed)
+    check_writable_directory(args.out)
+    ctx = create_headless_context(args.gl_backend)
+    try:
+        with report.Interruption() as interruption:
+            data = gaps.run(ctx, measured, plan, args.command_line, interruption)
+    finally:
+        ctx.release()
+    gaps.write(args.out, data)
+    print(f"wrote {', '.join(gaps.OUTPUTS)} to {args.out}")
 
 
 def run_tune(args) -> None:

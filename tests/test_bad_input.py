@@ -15,7 +15,7 @@ from support import run_in_process, run_sspr
 
 from sspr_gl.errors import UserError
 from sspr_gl.scene import primitives
-from sspr_gl.tools import bench, hardcases, tune
+from sspr_gl.tools import bench, gaps, hardcases, metrics, tune
 
 SCENE_HEAD = '[camera]\nposition = [0, 1, 5]\ntarget = [0, 0, 0]\n[light]\ndirection = [0, -1, 0]\n'
 
@@ -281,18 +281,18 @@ def stopped(*args):
     raise UserError("stopped where the run would start")
 
 
-@pytest.mark.parametrize("command", ["bench", "tune", "hardcases"])
+@pytest.mark.parametrize("command", ["bench", "tune", "hardcases", "gaps"])
 def test_a_long_run_refuses_an_output_it_cannot_write_before_it_starts(tmp_path, monkeypatch, command):
-    for module in (bench, tune, hardcases):
+    for module in (bench, tune, hardcases, gaps):
         monkeypatch.setattr(module, "run", lambda *args: pytest.fail("it ran before checking --out"))
     blocker = tmp_path / "a_file"
     blocker.write_text("")
     args = {"bench": ["--quick", "--scenes", "default"], "tune": ["--trials", "1", "--size", "32x24"],
-            "hardcases": []}[command]
+            "hardcases": [], "gaps": ["default", "--size", "32x24"]}[command]
     code, stderr = run_in_process([command, *args, "--out", str(blocker / "out")])
     refused(code, stderr, f"--out {blocker / 'out'}", "cannot create")
     # Where it can write, the check leaves no folder behind it.
-    for module in (bench, tune, hardcases):
+    for module in (bench, tune, hardcases, gaps):
         monkeypatch.setattr(module, "run", stopped)
     run_in_process([command, *args, "--out", str(tmp_path / "new" / "out")])
     assert not (tmp_path / "new").exists()
@@ -318,6 +318,15 @@ def test_ctrl_c_in_hardcases_writes_a_report_marked_partial(tmp_path, monkeypatc
     assert code == 130 and stderr.count("\n") == 1
     data = json.loads((out / "results.json").read_text())
     assert data["partial"] == f"stopped after 2 of {len(hardcases.CASES)} cases" and len(data["results"]) == 4
+
+
+def test_ctrl_c_in_gaps_writes_the_poses_done_marked_partial(tmp_path, monkeypatch):
+    ctrl_c_on_call(monkeypatch, metrics, "against_reference", 2)  # in the second pose
+    out = tmp_path / "gaps"
+    code, stderr = run_in_process(["gaps", "default", "hall", "--cameras", "3", "--size", "32x24", "--out", str(out)])
+    assert code == 130 and stderr.count("\n") == 1
+    data = json.loads((out / "results.json").read_text())
+    assert data["partial"] == "stopped after 2 poses" and [len(entry["poses"]) for entry in data["scenes"]] == [2]
 
 
 def test_ctrl_c_in_a_render_writes_nothing(tmp_path, monkeypatch):

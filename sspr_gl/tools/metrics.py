@@ -308,8 +308,8 @@ def _squared_error(image: Frame, truth: Truth) -> np.ndarray:
 
 def _scored(mask: np.ndarray, squared: np.ndarray, ceiling_squared: np.ndarray | None, available: np.ndarray) -> dict:
     """The pixels of `mask`, the method's RMSE there and its share of its squared error on the
-    available pixels; with the ceiling's squared error, the ceiling's PSNR there, its share and
-    the gap."""
+    available pixels; with the ceiling's squared error, the ceiling's RMSE and PSNR there, its
+    share and the gap."""
     def rmse_share(values: np.ndarray) -> tuple[float | None, float | None]:
         total = float(values[available].sum())
         return (math.sqrt(float(values[mask].mean())) if mask.any() else None,
@@ -322,7 +322,7 @@ def _scored(mask: np.ndarray, squared: np.ndarray, ceiling_squared: np.ndarray |
     scores = {"pixels": int(mask.sum()), "rmse": rmse, "share": share}
     if ceiling_squared is not None:
         ceiling_rmse, ceiling_share = rmse_share(ceiling_squared)
-        scores |= {"ceiling_psnr": psnr(ceiling_rmse), "ceiling_share": ceiling_share,
+        scores |= {"ceiling_rmse": ceiling_rmse, "ceiling_psnr": psnr(ceiling_rmse), "ceiling_share": ceiling_share,
                    "gap_db": gap_db(psnr(rmse), psnr(ceiling_rmse))}
     return scores
 
