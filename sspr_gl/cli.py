@@ -34,7 +34,7 @@ from pathlib import Path
 
 from . import params as params_module
 from . import resources
-from .errors import EXIT_BAD_INPUT, UserError, exit_status
+from .errors import EXIT_BAD_INPUT, UserError, exit_status, what_is_at
 from .frame import Frame, Renderer
 from .gl.context import BACKEND_VARIABLE, BACKENDS, create_headless_context, renderer_info
 from .output import check_writable_directory, make_directory, save_npz, unpremultiply, write_outputs, write_png
@@ -119,6 +119,18 @@ def positive_float_argument(text: str) -> float:
     return value
 
 
+# The most a tuner's budget may be: a thousand seconds a frame, or a thousand thousand scene
+# passes, is no budget, and far past it the plot's log axis that marks it overflows.
+MOST_BUDGET = 1e6
+
+
+def budget_argument(text: str) -> float:
+    value = positive_float_argument(text)
+    if value > MOST_BUDGET:
+        raise argparse.ArgumentTypeError(f"expected a positive number up to {MOST_BUDGET:g}, got {text!r}")
+    return value
+
+
 def fov_argument(text: str) -> float:
     try:
         value = float(text)
@@ -145,7 +157,10 @@ def preset_argument(text: str) -> Path:
     """A preset file, or the name of a shipped one (scenes/presets/) where no such file is."""
     path = file_argument(text)
     shipped = resources.presets_dir() / f"{text}.toml"
-    return shipped if not path.exists() and shipped.is_file() else path
+    try:
+        return shipped if not path.exists() and shipped.is_file() else path
+    except OSError as error:  # a name longer than the system allows
+        raise argparse.ArgumentTypeError(f"cannot look up {text}: {error.strerror}") from None
 
 
 def _add_gl_backend(command: argparse.ArgumentParser) -> None:
@@ -281,9 +296,9 @@ def build_parser() -> Parser:
                          help="a TOML file of [[cameras]] tables (position, target; up, fov_y, near, far "
                               "default to the scene camera's); one scene only")
     budget = tuner.add_mutually_exclusive_group()
-    budget.add_argument("--budget-ms", type=positive_float_argument, metavar="MS",
+    budget.add_argument("--budget-ms", type=budget_argument, metavar="MS",
                         help="settings whose reflection takes longer per frame are infeasible")
-    budget.add_argument("--budget-fraction", type=positive_float_argument, metavar="F",
+    budget.add_argument("--budget-fraction", type=budget_argument, metavar="F",
                         help="a budget relative to the machine: F times the scene pass's time, measured "
                              "in the same run (e.g. 0.5)")
     tuner.add_argument("--trials", type=positive_int_argument, default=100, metavar="N", help="trials (default 100)")
@@ -386,6 +401,8 @@ def run_view(args) -> None:
         if args.screenshot.suffix.lower() != ".png":
             raise UserError(f"--screenshot {args.screenshot}: the screenshot is a PNG: give a path ending in .png")
         make_directory(args.screenshot.parent, f"--screenshot {args.screenshot}:")  # before the window opens
+        if what_is_at(args.screenshot, f"--screenshot {args.screenshot}") == "other":
+            raise UserError(f"--screenshot {args.screenshot}: something other than a file is there: remove it")
     from .viewer.state import ViewerState  # the viewer's modules load glfw and imgui: only for `view`
     from .viewer.window import run
 

@@ -20,8 +20,19 @@ class UserError(Exception):
 def require_file(path, where: str, missing: str) -> None:
     """UserError unless `path` is a regular file, `where` naming what gave it: `missing` where
     nothing is there, that it is not a regular file where something else is (a folder, a device)."""
-    if not path.is_file():
-        raise UserError(f"{where}: {path} is not a regular file" if path.exists() else f"{where}: {missing}")
+    found = what_is_at(path, where)
+    if found != "file":
+        raise UserError(f"{where}: {path} is not a regular file" if found else f"{where}: {missing}")
+
+
+def what_is_at(path, where: str) -> str | None:
+    """"file" where `path` is a regular file, "other" where something else is there, None where
+    nothing is; UserError naming `where` where the system cannot look it up (a name longer than
+    it allows), which pathlib raises as OSError."""
+    try:
+        return "file" if path.is_file() else "other" if path.exists() else None
+    except OSError as error:
+        raise UserError(f"{where}: cannot look up {path}: {error.strerror}") from None
 
 
 class Interrupted(Exception):

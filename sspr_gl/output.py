@@ -14,7 +14,7 @@ from pathlib import Path
 import numpy as np
 from PIL import Image
 
-from .errors import UserError
+from .errors import UserError, what_is_at
 
 
 def unpremultiply(rgba: np.ndarray) -> np.ndarray:
@@ -57,7 +57,7 @@ def check_writable_directory(directory: Path, flag: str = "--out") -> None:
     """Whether a file can be written in `directory` (made for the test and removed again where it
     was not there), else UserError naming `flag`: what a long run checks before it starts, so that
     an output it cannot write ends it at once, not when its work is done."""
-    missing = [path for path in (directory, *directory.parents) if not path.exists()]  # deepest first
+    missing = [path for path in (directory, *directory.parents) if what_is_at(path, flag) is None]  # deepest first
     make_directory(directory, flag)
     try:
         with tempfile.TemporaryFile(dir=directory):

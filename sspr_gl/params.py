@@ -14,7 +14,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from . import resources, textures
-from .errors import UserError, require_file
+from .errors import UserError, require_file, what_is_at
 
 # Scene files keep each group where a Unity user would look for it: the SSPRRender script's
 # settings in [sspr], the floor material's (SSPR_Bump) in [floor]; which method makes the
@@ -297,7 +297,7 @@ def texture_path(value: str, where: str) -> Path:
     that can be read."""
     if _is_shipped_name(value):
         path = resources.textures_dir() / f"{value}.png"
-        if not path.is_file():
+        if what_is_at(path, where) != "file":
             shipped = ", ".join(resources.shipped_texture_names())
             raise UserError(f"{where}: no shipped texture named {value!r} (shipped: {shipped})")
     else:

@@ -8,6 +8,7 @@ bomb, so that no image can fill the memory or end a run with a traceback.
 from __future__ import annotations
 
 import warnings
+from contextlib import contextmanager
 from functools import lru_cache
 from pathlib import Path
 
@@ -23,10 +24,19 @@ class _Unreadable(Exception):
     """What is wrong with an image file, for read_rgba to name where the user set it."""
 
 
+@contextmanager
+def _pillow_quiet():
+    """Pillow's warnings about what it reads (corrupt EXIF data, an odd palette) unsaid: the
+    image is read or refused in one line; but a decompression bomb's warning is an error."""
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        warnings.simplefilter("error", Image.DecompressionBombWarning)
+        yield
+
+
 def _opened(path: Path) -> Image.Image:
     try:
-        with warnings.catch_warnings():
-            warnings.simplefilter("error", Image.DecompressionBombWarning)
+        with _pillow_quiet():
             image = Image.open(path)
     except (OSError, UnidentifiedImageError, Image.DecompressionBombError, Image.DecompressionBombWarning,
             ValueError) as error:
@@ -45,7 +55,8 @@ def _opened(path: Path) -> Image.Image:
 def _decoded(path: Path, modified_ns: int, size: int) -> np.ndarray:
     with _opened(path) as image:
         try:
-            pixels = np.asarray(image.convert("RGBA"))
+            with _pillow_quiet():
+                pixels = np.asarray(image.convert("RGBA"))
         except (OSError, ValueError) as error:  # a header that decodes and pixels that do not
             raise _Unreadable(f"cannot read {path} as an image: {error}") from None
     pixels.setflags(write=False)  # shared by every caller

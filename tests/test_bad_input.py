@@ -2,6 +2,7 @@
 names the file and key or the flag, no traceback, no numpy warning, nothing written; Ctrl-C
 exits 130 with one line and either nothing written or a report marked partial."""
 
+import io
 import json
 import os
 import signal
@@ -117,7 +118,43 @@ FLAGS = {
     "a position with an underscore": (["render", "--camera-pos", "1_0,1,2"], "argument --camera-pos"),
     "a size longer than int() converts": (["render", "--size", "1" * 5000 + "x24"], "expected WIDTHxHEIGHT"),
     "a count longer than int() converts": (["tune", "--trials", "1" * 5000], "expected a whole number"),
+    "a budget past any frame": (["tune", "--budget-ms", "1e300"], "argument --budget-ms: expected a positive number"),
+    "a budget fraction past any frame": (["tune", "--budget-fraction", "1e308"], "argument --budget-fraction"),
 }
+
+# A path component longer than the system allows: pathlib raises where it would say "not there".
+LONG_NAME = "a" * 300
+LONG_PATHS = {
+    "scene file": (["render", LONG_NAME + ".toml"], "scene: cannot look up"),
+    "shipped scene name": (["render", LONG_NAME], "scene: cannot look up"),
+    "preset": (["render", "--preset", LONG_NAME + ".toml"], "argument --preset: cannot look up"),
+    "noise texture": (["render", "--set", f"noise_texture={LONG_NAME}.png"], "--set noise_texture: cannot look up"),
+    "shipped texture name": (["render", "--set", f"noise_texture={LONG_NAME}"], "--set noise_texture: cannot look up"),
+}
+
+
+@pytest.mark.parametrize("case", LONG_PATHS)
+def test_a_name_longer_than_the_system_allows_is_refused_in_one_line(tmp_path, case):
+    argv, fragment = LONG_PATHS[case]
+    code, stderr = run_in_process([*argv, "--out", str(tmp_path / "out"), "--size", "32x24"])
+    refused(code, stderr, fragment, "File name too long")
+    assert not any(tmp_path.iterdir())
+
+
+def test_an_output_folder_name_longer_than_the_system_allows_is_refused_before_the_run(tmp_path):
+    code, stderr = run_in_process(["hardcases", "--out", str(tmp_path / LONG_NAME)])
+    refused(code, stderr, "--out: cannot look up", "File name too long")
+    assert not any(tmp_path.iterdir())
+
+
+def test_pillows_own_warnings_about_a_corrupt_image_are_not_printed(tmp_path):
+    header = io.BytesIO()
+    Image.new("RGB", (8, 8)).save(header, "TIFF")
+    corrupt = tmp_path / "corrupt.tif"
+    corrupt.write_bytes(header.getvalue()[:40])  # Pillow warns of its EXIF data, then cannot read it
+    # In a fresh interpreter: pytest records warnings instead of printing them.
+    result = run_sspr("render", "--set", f"noise_texture={corrupt}", "--out", tmp_path / "out", "--size", "32x24")
+    refused(result.returncode, result.stderr, "--set noise_texture", "cannot read")
 
 
 @pytest.mark.parametrize("case", FLAGS)
@@ -359,6 +396,13 @@ def test_ctrl_c_from_a_terminal_stops_a_bench_subprocess_with_one_line(tmp_path)
 def test_sspr_view_refuses_a_screenshot_without_frames(tmp_path):
     done = run_sspr("view", "--screenshot", "x.png", cwd=tmp_path)
     refused(done.returncode, done.stderr, "--screenshot needs --frames")
+
+
+def test_sspr_view_refuses_a_screenshot_where_a_folder_is_before_it_opens_a_window(tmp_path):
+    (tmp_path / "shot.png").mkdir()
+    no_display = {**os.environ, "DISPLAY": ""}  # a window it opened would fail for want of one
+    done = run_sspr("view", "--frames", "1", "--screenshot", "shot.png", cwd=tmp_path, env=no_display)
+    refused(done.returncode, done.stderr, "--screenshot shot.png", "something other than a file")
 
 
 def test_sspr_view_refuses_a_screenshot_it_would_not_write_as_named(tmp_path):

@@ -28,7 +28,7 @@ import trimesh
 
 from .. import params as params_module
 from .. import resources
-from ..errors import UserError, require_file
+from ..errors import UserError, require_file, what_is_at
 from . import primitives
 from .camera import Camera, CameraError
 from .limits import WORLD_LIMIT
@@ -50,7 +50,7 @@ def resolve_scene_path(name_or_path: str | None) -> Path:
         require_file(path, "scene", f"no such scene file: {path}")
         return path
     shipped = resources.scenes_dir() / f"{name_or_path}.toml"
-    if not shipped.is_file():
+    if what_is_at(shipped, "scene") != "file":
         raise UserError(f"unknown scene {name_or_path!r}: give a path to a .toml file or one of the "
                         f"shipped scenes: {', '.join(resources.shipped_scene_names())}")
     return shipped

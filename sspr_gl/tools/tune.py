@@ -143,7 +143,8 @@ def sample_cameras(camera: Camera, floor_height: float, count: int, seed: int) -
         position = (target[0] + x, height, target[2] + z)
         distance = float(np.linalg.norm(target - position))
         target_y = target[1] + math.tan(math.radians(rng.uniform(-PITCH_DEGREES, PITCH_DEGREES))) * distance
-        cameras.append(dataclasses.replace(camera, position=position, target=(target[0], target_y, target[2])))
+        cameras.append(dataclasses.replace(camera, position=tuple(map(float, position)),
+                                           target=(float(target[0]), float(target_y), float(target[2]))))
     return cameras
 
 
