@@ -442,21 +442,26 @@ def run_hardcases(args) -> None:
 
 
 def run_gaps(args) -> None:
-    measured = []
-    for name in dict.fromkeys(args.scenes or resources.shipped_scene_names()):
+    plan = gaps.Plan(size=args.size, cameras=args.cameras, seed=args.seed)
+    for assignment in args.assignments:
+        name = assignment.partition("=")[0].strip()
+        if name in gaps.MEASURED_AS:
+            raise UserError(f"--set {assignment}: sspr gaps measures every pose with {name} = "
+                            f"{gaps.MEASURED_AS[name]:g} (docs/reference.md)")
+    scenes = {}  # by file: a scene named twice (by name and by path) is measured once
+    for name in args.scenes or resources.shipped_scene_names():
         scene = load_scene(name)
         start = params_module.parse_assignments(args.assignments, scene.params, Path.cwd())
         if start.method == "planar":
             raise UserError("--set method=planar: the planar method is the reference itself; measure sspr or ssr")
         scene.plane_height(start)
         start.noise_texture_path()
-        measured.append(gaps.measured(scene_name(scene.path), scene, start))
-    plan = gaps.Plan(size=args.size, cameras=args.cameras, seed=args.seed)
+        scenes.setdefault(scene.path.resolve(), gaps.gap_scene(scene_name(scene.path), scene, start, plan))
     check_writable_directory(args.out)
     ctx = create_headless_context(args.gl_backend)
     try:
         with report.Interruption() as interruption:
-            data = gaps.run(ctx, measured, plan, args.command_line, interruption)
+            data = gaps.run(ctx, list(scenes.values()), plan, args.command_line, interruption)
     finally:
         ctx.release()
     gaps.write(args.out, data)

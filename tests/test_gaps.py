@@ -8,6 +8,7 @@ import numpy as np
 import pytest
 from support import run_sspr
 
+from sspr_gl import resources
 from sspr_gl.frame import Renderer
 from sspr_gl.scene import load_scene
 from sspr_gl.tools import gaps, metrics, tune
@@ -50,13 +51,43 @@ def test_gaps_reports_every_pose_and_pools_their_pixels(ctx, tmp_path):
     assert "## Over the poses" in (out / "report.md").read_text()
 
 
-
 def test_pooled_gap_weighs_each_pixel_once():
     # Two poses, 1 and 3 pixels, method RMSE 0.2 and 0.1, ceiling's 0.1 and 0.1: pooled MSEs
     # (0.04 + 3 * 0.01) / 4 and 0.01.
     assert gaps.pooled_gap([(1, 0.2, 0.1), (3, 0.1, 0.1)]) == pytest.approx(10 * math.log10(0.0175 / 0.01))
     assert gaps.pooled_gap([(0, None, None)]) is None  # no pixels
     assert gaps.pooled_gap([(2, 0.1, 0.0)]) is None  # an exact ceiling: no finite gap
+
+
+def test_gaps_measures_a_scene_named_twice_once(tmp_path):
+    out = tmp_path / "gaps"
+    result = run_sspr("gaps", "default", resources.scenes_dir() / "default.toml", "--cameras", 1, "--size", "32x24",
+                      "--out", out)
+    assert result.returncode == 0, result.stderr
+    assert [entry["scene"] for entry in json.loads((out / "results.json").read_text())["scenes"]] == ["default"]
+
+
+@pytest.mark.parametrize("assignment", ["noise_intensity=0.05", "temporal_history=0.9"])
+def test_gaps_refuses_a_setting_it_measures_without(tmp_path, assignment):
+    result = run_sspr("gaps", "default", "--set", assignment, "--out", tmp_path / "gaps")
+    assert result.returncode == 2 and result.stderr.count("\n") == 1 and "measures every pose with" in result.stderr
+    assert not (tmp_path / "gaps").exists()
+
+
+def test_a_pose_no_camera_may_take_ends_the_run_before_it_starts(tmp_path, write_scene):
+    """Raised over a camera near the world's limit, a pose goes past it."""
+    far = write_scene("""
+        [camera]
+        position = [0.0, 9e8, 9e8]
+        target = [0.0, 0.0, 0.0]
+        near = 1000.0
+        far = 1e9
+        [light]
+        direction = [0.0, -1.0, -0.5]
+        """, "far.toml")
+    result = run_sspr("gaps", far, "--cameras", 6, "--size", "32x24", "--out", tmp_path / "gaps")
+    assert result.returncode == 2 and result.stderr.count("\n") == 1
+    assert "far.toml: a pose around its camera" in result.stderr and not (tmp_path / "gaps").exists()
 
 
 def test_gaps_refuses_the_reference_as_the_method_before_running(tmp_path):

@@ -67,12 +67,18 @@ def table_number(value, digits: int = 3) -> str:
 
 
 def markdown_table(header: Iterable[str], rows: Iterable[Iterable], numeric_from: int | None = None) -> list[str]:
-    """A Markdown table; the columns from `numeric_from` on are right-aligned."""
+    """A Markdown table; the columns from `numeric_from` on are right-aligned. A `|` in a cell (a
+    scene's path) is escaped, so that it does not end the cell."""
     header = list(header)
     align = ["---:" if numeric_from is not None and i >= numeric_from else "---" for i in range(len(header))]
     lines = ["| " + " | ".join(header) + " |", "|" + "|".join(align) + "|"]
-    lines += ["| " + " | ".join(str(cell) for cell in row) + " |" for row in rows]
+    lines += ["| " + " | ".join(str(cell).replace("|", "\\|") for cell in row) + " |" for row in rows]
     return lines + [""]
+
+
+def vector_cell(values) -> str:
+    """A camera's position or target in a table."""
+    return ", ".join(f"{value:.2f}" for value in values)
 
 
 def header_lines(data: dict, facts: Iterable[str] = ()) -> list[str]:

@@ -454,7 +454,8 @@ def report_markdown(data: dict) -> str:
     for index, camera in enumerate(data["cameras"]):
         for key in SETTINGS:
             row = settings[key]["cameras"][index]
-            rows.append([index, camera["scene"], _vector(camera["position"]), _vector(camera["target"]), key,
+            rows.append([index, camera["scene"], report.vector_cell(camera["position"]),
+                         report.vector_cell(camera["target"]), key,
                          table_number(row["rmse_floor"], 5), table_number(row["rmse_available"], 5),
                          table_number(row["coverage"], 3), table_number(row["flip"], 4),
                          table_number(row["reflection_ms"], 3)])
@@ -472,10 +473,6 @@ def _value(value) -> str:
     if isinstance(value, float):
         return f"{value:.4g}"
     return "none" if value is None else str(value)
-
-
-def _vector(values) -> str:
-    return ", ".join(f"{v:.2f}" for v in values)
 
 
 def plot_tuning(data: dict, path: Path) -> None:
