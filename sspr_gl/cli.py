@@ -481,7 +481,7 @@ def run_tune(args) -> None:
         scene.plane_height(start)
         start.noise_texture_path()
         cameras = (tune.read_camera_file(args.camera_file, scene) if args.camera_file
-                   else tune.sample_cameras(scene.camera, scene.floor.height, args.cameras, args.seed))
+                   else tune.views_around(scene, args.cameras, args.seed))
         tuned.append(tune.TunedScene(scene, start, cameras))
     start, default = tune.start_and_default(scenes, args.assignments, search, Path.cwd())
     plan = tune.Plan(size=args.size, trials=args.trials, seed=args.seed, search=search,

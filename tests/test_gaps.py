@@ -74,8 +74,10 @@ def test_gaps_refuses_a_setting_it_measures_without(tmp_path, assignment):
     assert not (tmp_path / "gaps").exists()
 
 
-def test_a_pose_no_camera_may_take_ends_the_run_before_it_starts(tmp_path, write_scene):
-    """Raised over a camera near the world's limit, a pose goes past it."""
+@pytest.mark.parametrize("command", ["gaps", "tune"])
+def test_a_pose_no_camera_may_take_ends_the_run_before_it_starts(tmp_path, write_scene, command):
+    """Raised over a camera near the world's limit, a pose goes past it (tune samples the same
+    views)."""
     far = write_scene("""
         [camera]
         position = [0.0, 9e8, 9e8]
@@ -85,9 +87,9 @@ def test_a_pose_no_camera_may_take_ends_the_run_before_it_starts(tmp_path, write
         [light]
         direction = [0.0, -1.0, -0.5]
         """, "far.toml")
-    result = run_sspr("gaps", far, "--cameras", 6, "--size", "32x24", "--out", tmp_path / "gaps")
+    result = run_sspr(command, far, "--cameras", 6, "--size", "32x24", "--out", tmp_path / "gaps")
     assert result.returncode == 2 and result.stderr.count("\n") == 1
-    assert "far.toml: a pose around its camera" in result.stderr and not (tmp_path / "gaps").exists()
+    assert "far.toml: a view around its camera" in result.stderr and not (tmp_path / "gaps").exists()
 
 
 def test_gaps_refuses_the_reference_as_the_method_before_running(tmp_path):

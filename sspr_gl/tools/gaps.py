@@ -20,7 +20,6 @@ from pathlib import Path
 
 import numpy as np
 
-from ..errors import UserError
 from ..frame import Renderer
 from ..gl.context import renderer_info
 from ..params import Params
@@ -56,14 +55,9 @@ class Plan:
 
 
 def gap_scene(name: str, scene: Scene, start: Params, plan: Plan) -> GapScene:
-    """The scene measured from `start`, its poses sampled now: a pose no camera may take (past the
-    world's limits) ends the run before it starts, naming the scene."""
-    try:
-        cameras = tune.sample_cameras(scene.camera, scene.floor.height, plan.cameras, plan.seed)
-    except UserError as error:
-        raise UserError(f"{name}: a pose around its camera (--cameras {plan.cameras}, --seed {plan.seed}): "
-                        f"{error}") from None
-    return GapScene(name, scene, start.replace(**MEASURED_AS), cameras)
+    """The scene measured from `start`, its poses sampled now: a pose no camera may take ends the
+    run before it starts (tune.views_around)."""
+    return GapScene(name, scene, start.replace(**MEASURED_AS), tune.views_around(scene, plan.cameras, plan.seed))
 
 
 def run(ctx, scenes: list[GapScene], plan: Plan, command: str, interruption: report.Interruption) -> dict:

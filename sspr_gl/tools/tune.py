@@ -148,6 +148,16 @@ def sample_cameras(camera: Camera, floor_height: float, count: int, seed: int) -
     return cameras
 
 
+def views_around(scene: Scene, count: int, seed: int) -> list[Camera]:
+    """sample_cameras around the scene's camera, where a view no camera may take (past the world's
+    limits) is refused naming the scene and the flags that made it."""
+    try:
+        return sample_cameras(scene.camera, scene.floor.height, count, seed)
+    except UserError as error:
+        raise UserError(f"{scene_name(scene.path)}: a view around its camera (--cameras {count}, --seed {seed}): "
+                        f"{error}") from None
+
+
 def read_camera_file(path: Path, scene: Scene) -> list[Camera]:
     """[[cameras]] tables, each with the scene file's [camera] keys; the keys a table leaves out
     (up, fov_y, near, far) are the scene camera's."""
