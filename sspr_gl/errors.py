@@ -3,7 +3,7 @@
 Anything a user can get wrong (a scene file, a flag, a parameter, a missing GL driver) raises
 UserError with a message that names the file, key or flag at fault. The CLI and the viewer print
 the message and exit with status 2 (`exit_status`); they never show a traceback for these. Ctrl-C
-ends a run with one line and status 130: a long run (bench, tune, hardcases) writes what it
+ends a run with one line and status 130: a long run (bench, tune, hardcases, gaps) writes what it
 finished as a report marked partial and says so (Interrupted); anything else writes nothing.
 """
 

@@ -1,1 +1,1 @@
-"""The tools built on the engine: metrics, bench, tune, hardcases and their reports."""
+"""The tools built on the engine: metrics, bench, tune, hardcases, gaps and their reports."""
