@@ -327,15 +327,21 @@ def _scored(mask: np.ndarray, squared: np.ndarray, ceiling_squared: np.ndarray |
     return scores
 
 
-def error_classes(frame: Frame, truth: Truth, filled: np.ndarray, ceiling: Frame | None = None) -> dict:
-    """The scores (_scored) of each error class on the available pixels, with the ceiling's
-    where it is given."""
+def class_masks(truth: Truth, filled: np.ndarray) -> dict[str, np.ndarray]:
+    """The available pixels of each error class (see the module's docstring)."""
     available = truth.available
-    masks = {"holes": available & ~filled, "edges": available & filled & truth.edges,
-             "interior": available & filled & ~truth.edges}
-    squared = _squared_error(frame, truth)
-    ceiling_squared = None if ceiling is None else _squared_error(ceiling, truth)
-    return {name: _scored(mask, squared, ceiling_squared, available) for name, mask in masks.items()}
+    return {"holes": available & ~filled, "edges": available & filled & truth.edges,
+            "interior": available & filled & ~truth.edges}
+
+
+def sample_masks(truth: Truth) -> dict[str, np.ndarray]:
+    """The available pixels within the samples and beyond them (see the module's docstring)."""
+    return {"within": truth.within_samples, "beyond": truth.available & ~truth.within_samples}
+
+
+def _scored_parts(masks: dict[str, np.ndarray], squared: np.ndarray, ceiling_squared: np.ndarray | None,
+                  truth: Truth) -> dict:
+    return {name: _scored(mask, squared, ceiling_squared, truth.available) for name, mask in masks.items()}
 
 
 def ceiling_scores(truth: Truth) -> dict:
@@ -345,18 +351,11 @@ def ceiling_scores(truth: Truth) -> dict:
         rmse, psnr = rmse_psnr(ceiling.final, truth.reference.final, truth.available)
         filled = ceiling.reflection[..., 3] > 0
         by_filter[name] = {"rmse_available": rmse, "psnr_available": psnr,
-                           "classes": error_classes(ceiling, truth, filled)}
+                           "classes": _scored_parts(class_masks(truth, filled), _squared_error(ceiling, truth),
+                                                    None, truth)}
     best = max(by_filter, key=lambda name: math.inf if by_filter[name]["psnr_available"] is None
                else by_filter[name]["psnr_available"])
     return {"filter": best, **by_filter[best], "by_filter": by_filter}
-
-
-def sample_parts(frame: Frame, ceiling: Frame, truth: Truth) -> dict:
-    """The scores (_scored, the ceiling's with them) of the available pixels within the samples
-    and beyond them (see the module's docstring)."""
-    squared, ceiling_squared = _squared_error(frame, truth), _squared_error(ceiling, truth)
-    parts = {"within": truth.within_samples, "beyond": truth.available & ~truth.within_samples}
-    return {name: _scored(mask, squared, ceiling_squared, truth.available) for name, mask in parts.items()}
 
 
 def gap_db(method_psnr: float | None, ceiling_psnr: float | None) -> float | None:
@@ -373,13 +372,16 @@ def evaluate(frame: Frame, truth: Truth) -> tuple[dict, np.ndarray]:
     rmse_available, psnr_available = rmse_psnr(frame.final, reference.final, truth.available)
     rmse_floor, psnr_floor = rmse_psnr(frame.final, reference.final, truth.floor)
     ceiling = ceiling_scores(truth)
+    # The method's squared error and the better ceiling's, which every class and part is scored on.
+    squared = _squared_error(frame, truth)
+    ceiling_squared = _squared_error(truth.ceilings[ceiling["filter"]], truth)
     flip_mean, heat_map = flip(frame.final, reference.final)
     metrics = {
         **coverage(filled, truth.available, truth.floor),
         "rmse_available": rmse_available, "psnr_available": psnr_available,
         "ceiling": ceiling, "gap_db": gap_db(psnr_available, ceiling["psnr_available"]),
-        "classes": error_classes(frame, truth, filled, truth.ceilings[ceiling["filter"]]),
-        "samples": sample_parts(frame, truth.ceilings[ceiling["filter"]], truth),
+        "classes": _scored_parts(class_masks(truth, filled), squared, ceiling_squared, truth),
+        "samples": _scored_parts(sample_masks(truth), squared, ceiling_squared, truth),
         "rmse_floor": rmse_floor, "psnr_floor": psnr_floor,
         "flip": flip_mean, "ssim": ssim(frame.final, reference.final),
     }
