@@ -441,6 +441,18 @@ def run_hardcases(args) -> None:
     print(f"wrote {', '.join(hardcases.OUTPUTS)} to {args.out}")
 
 
+def measured_params(scene, assignments: list[str], verb: str):
+    """The scene's parameters with the `--set` flags over them, for a tool that measures them
+    against the planar reference: checked now (the follow target, the noise texture), before a
+    long run starts, and never the planar method itself."""
+    start = params_module.parse_assignments(assignments, scene.params, Path.cwd())
+    if start.method == "planar":
+        raise UserError(f"--set method=planar: the planar method is the reference itself; {verb} sspr or ssr")
+    scene.plane_height(start)
+    start.noise_texture_path()
+    return start
+
+
 def run_gaps(args) -> None:
     plan = gaps.Plan(size=args.size, cameras=args.cameras, seed=args.seed)
     for assignment in args.assignments:
@@ -451,11 +463,7 @@ def run_gaps(args) -> None:
     scenes = {}  # by file: a scene named twice (by name and by path) is measured once
     for name in args.scenes or resources.shipped_scene_names():
         scene = load_scene(name)
-        start = params_module.parse_assignments(args.assignments, scene.params, Path.cwd())
-        if start.method == "planar":
-            raise UserError("--set method=planar: the planar method is the reference itself; measure sspr or ssr")
-        scene.plane_height(start)
-        start.noise_texture_path()
+        start = measured_params(scene, args.assignments, "measure")
         scenes.setdefault(scene.path.resolve(), gaps.gap_scene(scene_name(scene.path), scene, start, plan))
     check_writable_directory(args.out)
     ctx = create_headless_context(args.gl_backend)
@@ -475,11 +483,7 @@ def run_tune(args) -> None:
     search = tune.search_specs(None if args.params is None else [n.strip() for n in args.params.split(",")])
     tuned = []
     for scene in scenes:
-        start = params_module.parse_assignments(args.assignments, scene.params, Path.cwd())
-        if start.method == "planar":
-            raise UserError("--set method=planar: the planar method is the reference itself; tune sspr or ssr")
-        scene.plane_height(start)
-        start.noise_texture_path()
+        start = measured_params(scene, args.assignments, "tune")
         cameras = (tune.read_camera_file(args.camera_file, scene) if args.camera_file
                    else tune.views_around(scene, args.cameras, args.seed))
         tuned.append(tune.TunedScene(scene, start, cameras))

@@ -376,10 +376,9 @@ def _nothing_hidden_section(data: dict) -> list[str]:
     rows = []
     for (scene, size), group in _grouped_by(data["nothing_hidden"], lambda row: (row["scene"], tuple(row["size"]))):
         ceiling = group[0]["metrics"]["ceiling"]
-        beyond = group[0]["metrics"]["samples"]["beyond"]
         rows.append([scene, _size(size), f"ceiling ({ceiling['filter']})", "-",
                      table_number(ceiling["psnr_available"], 1), "-", "-", "-", "-", "-",
-                     _beyond_cell(beyond, "ceiling_share", group[0]["metrics"]), *_class_cells(ceiling["classes"])])
+                     report.beyond_cell(group[0]["metrics"], "ceiling_share"), *_class_cells(ceiling["classes"])])
         for row in group:
             m = row["metrics"]
             samples = m["samples"]
@@ -388,17 +387,12 @@ def _nothing_hidden_section(data: dict) -> list[str]:
                          table_number(m["classes"]["edges"]["gap_db"], 1),
                          table_number(m["classes"]["interior"]["gap_db"], 1),
                          table_number(samples["within"]["gap_db"], 1), table_number(samples["beyond"]["gap_db"], 1),
-                         _beyond_cell(samples["beyond"], "share", m), *_class_cells(m["classes"])])
+                         report.beyond_cell(m), *_class_cells(m["classes"])])
     return lines + markdown_table(["scene", "size", "method", "holes", "PSNR avail", "gap dB", "edges gap dB",
                                    "interior gap dB", "within gap dB",
                                    "beyond gap dB", "beyond fraction (share)",
                                    *(f"{name} RMSE (share)" for name in metrics.ERROR_CLASSES)],
                                   rows, numeric_from=3) + [""]
-
-
-def _beyond_cell(beyond: dict, share: str, scores: dict) -> str:
-    fraction = beyond["pixels"] / scores["available_pixels"] if scores["available_pixels"] else None
-    return f"{table_number(fraction, 3)} ({table_number(beyond[share], 2)})"
 
 
 def _motion_section(data: dict) -> list[str]:

@@ -162,13 +162,11 @@ def report_markdown(data: dict) -> str:
         rows = []
         for pose in entry["poses"]:
             m = pose["metrics"]
-            beyond = m["samples"]["beyond"]
-            fraction = beyond["pixels"] / m["available_pixels"] if m["available_pixels"] else None
             rows.append([pose["pose"], report.vector_cell(pose["position"]), report.vector_cell(pose["target"]),
                          table_number(m["holes"], 4), table_number(m["psnr_available"], 1),
                          table_number(m["ceiling"]["psnr_available"], 1), table_number(m["gap_db"], 2),
                          *(table_number(_part(m, where)["gap_db"], 2) for _, where in PARTS),
-                         f"{table_number(fraction, 3)} ({table_number(beyond['share'], 2)})"])
+                         report.beyond_cell(m)])
         lines += markdown_table(["pose", "position", "target", "holes", "PSNR avail", "ceiling dB", "gap dB",
                                  *(f"{name} gap dB" for name, _ in PARTS), "beyond fraction (share)"],
                                 rows, numeric_from=3)

@@ -76,6 +76,14 @@ def markdown_table(header: Iterable[str], rows: Iterable[Iterable], numeric_from
     return lines + [""]
 
 
+def beyond_cell(scores: dict, share: str = "share") -> str:
+    """The fraction of a frame's available pixels beyond the samples, and (in brackets) the `share`
+    of the squared error there (metrics: `scores` are a frame's metrics)."""
+    beyond = scores["samples"]["beyond"]
+    fraction = beyond["pixels"] / scores["available_pixels"] if scores["available_pixels"] else None
+    return f"{table_number(fraction, 3)} ({table_number(beyond[share], 2)})"
+
+
 def vector_cell(values) -> str:
     """A camera's position or target in a table."""
     return ", ".join(f"{value:.2f}" for value in values)
